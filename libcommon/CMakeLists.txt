@@ -1,0 +1,33 @@
+# solidus_common: the checkpoint format, materials, the CLI convention and the data types
+# every stage shares. Physics lives in subject libraries beside it (each folder with its own
+# CMakeLists.txt: meshing, fem, seeding, sph, ...), linked by the tools that need them.
+add_library(solidus_common STATIC
+  core/atomic_output.cpp
+  core/progress.cpp
+  core/sha256.cpp
+  core/version.cpp
+  io/h5.cpp
+  io/checkpoint.cpp
+  io/xdmf.cpp
+  io/describe.cpp
+  cli/tool.cpp
+  materials/material.cpp
+  materials/enthalpy.cpp
+  mesh/tet_mesh.cpp
+  particles/particle_set.cpp
+)
+target_include_directories(solidus_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(solidus_common SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS} ${CLI11_INCLUDE_DIR})
+target_link_libraries(solidus_common PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX
+                      PRIVATE OpenSSL::Crypto)
+target_compile_definitions(solidus_common PRIVATE
+  SOLIDUS_VERSION="${PROJECT_VERSION}"
+  SOLIDUS_SOURCE_REVISION="${SOLIDUS_SOURCE_REVISION}")
+
+# Subject libraries: each folder that has a CMakeLists.txt.
+file(GLOB _subjects LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(_s IN LISTS _subjects)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_s}/CMakeLists.txt)
+    add_subdirectory(${_s})
+  endif()
+endforeach()

@@ -1,0 +1,33 @@
+#pragma once
+// Output that appears at its target path only when complete: the data is written to a
+// temporary file beside the target (same directory, so the rename is atomic on POSIX),
+// flushed, and renamed into place by commit(). If commit() is never reached (an exception,
+// an early return) the destructor removes the temporary file and the target is untouched.
+#include <filesystem>
+
+namespace solidus {
+
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(std::filesystem::path target);
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+  AtomicOutput(AtomicOutput&& other) noexcept;
+  ~AtomicOutput();
+
+  const std::filesystem::path& target() const { return target_; }
+  const std::filesystem::path& temporary() const { return temporary_; }
+  // fsyncs the temporary file and renames it onto the target.
+  void commit();
+  bool committed() const { return committed_; }
+
+ private:
+  std::filesystem::path target_;
+  std::filesystem::path temporary_;
+  bool committed_ = false;
+};
+
+// Writes `text` to `target` atomically (used for the XDMF and CSV files beside checkpoints).
+void write_text_atomically(const std::filesystem::path& target, const std::string& text);
+
+}  // namespace solidus

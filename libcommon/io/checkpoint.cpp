@@ -1,0 +1,538 @@
+#include "io/checkpoint.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/sha256.hpp"
+#include "core/version.hpp"
+
+namespace solidus::io {
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const stage_names[] = {"mesh", "heat", "seed", "sph", "pores"};
+
+// openPMD unitDimension: powers of (L, M, T, I, theta, N, J).
+std::vector<double> unit_dimension(const std::string& unit) {
+  if (unit == "m") return {1, 0, 0, 0, 0, 0, 0};
+  if (unit == "m/s") return {1, 0, -1, 0, 0, 0, 0};
+  if (unit == "m/s^2") return {1, 0, -2, 0, 0, 0, 0};
+  if (unit == "kg") return {0, 1, 0, 0, 0, 0, 0};
+  if (unit == "kg/m^3") return {-3, 1, 0, 0, 0, 0, 0};
+  if (unit == "J/kg") return {2, 0, -2, 0, 0, 0, 0};
+  if (unit == "K") return {0, 0, 0, 0, 1, 0, 0};
+  if (unit == "Pa") return {-1, 1, -2, 0, 0, 0, 0};
+  if (unit == "s") return {0, 0, 1, 0, 0, 0, 0};
+  if (unit == "W/m^3") return {-1, 1, -3, 0, 0, 0, 0};
+  if (unit == "Pa*s") return {-1, 1, -1, 0, 0, 0, 0};
+  if (unit == "K/m") return {-1, 0, 0, 0, 1, 0, 0};
+  if (unit == "K/s") return {0, 0, -1, 0, 1, 0, 0};
+  return {0, 0, 0, 0, 0, 0, 0};
+}
+
+std::string step_path(std::int64_t step) { return "/data/" + std::to_string(step); }
+
+void require_finite(const std::vector<double>& v, const std::string& what) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw RunError(what + ": value " + std::to_string(i) + " is not finite; refusing to write it");
+}
+
+// A record of the particle species: the dataset plus openPMD's attributes.
+void write_scalar_record(h5::File& f, const std::string& path, const std::vector<double>& v,
+                         const std::string& unit) {
+  require_finite(v, f.where(path));
+  f.write(path, v, {static_cast<std::int64_t>(v.size())}, unit);
+  f.set_attr(path, "unitSI", 1.0);
+  f.set_attr(path, "unitDimension", unit_dimension(unit));
+  f.set_attr(path, "timeOffset", 0.0);
+}
+
+template <class T>
+void write_integer_record(h5::File& f, const std::string& path, const std::vector<T>& v) {
+  f.write(path, v, {static_cast<std::int64_t>(v.size())}, "1");
+  f.set_attr(path, "unitSI", 1.0);
+  f.set_attr(path, "unitDimension", unit_dimension("1"));
+  f.set_attr(path, "timeOffset", 0.0);
+}
+
+void write_vector_record(h5::File& f, const std::string& path, const std::vector<double>& x,
+                         const std::vector<double>& y, const std::vector<double>& z,
+                         const std::string& unit) {
+  f.ensure_group(path);
+  const auto n = static_cast<std::int64_t>(x.size());
+  const std::pair<const char*, const std::vector<double>*> comps[] = {{"x", &x}, {"y", &y}, {"z", &z}};
+  for (const auto& [name, data] : comps) {
+    const std::string p = path + "/" + name;
+    require_finite(*data, f.where(p));
+    f.write(p, *data, {n}, unit);
+    f.set_attr(p, "unitSI", 1.0);
+  }
+  f.set_attr(path, "unitDimension", unit_dimension(unit));
+  f.set_attr(path, "timeOffset", 0.0);
+}
+
+void write_particles(h5::File& f, const std::string& base, const particles::ParticleSet& p) {
+  p.validate(f.where(base));
+  const auto n = static_cast<std::int64_t>(p.size());
+  f.ensure_group(base);
+  write_vector_record(f, base + "/position", p.x, p.y, p.z, "m");
+  // openPMD requires positionOffset; ours is always zero (constant record components).
+  f.ensure_group(base + "/positionOffset");
+  for (const char* c : {"x", "y", "z"}) {
+    const std::string q = base + "/positionOffset/" + c;
+    f.ensure_group(q);
+    f.set_attr(q, "value", 0.0);
+    f.set_attr(q, "shape", std::vector<double>{double(n)});
+    f.set_attr(q, "unitSI", 1.0);
+  }
+  f.set_attr(base + "/positionOffset", "unitDimension", unit_dimension("m"));
+  f.set_attr(base + "/positionOffset", "timeOffset", 0.0);
+  write_vector_record(f, base + "/velocity", p.vx, p.vy, p.vz, "m/s");
+  write_scalar_record(f, base + "/mass", p.mass, "kg");
+  write_scalar_record(f, base + "/density", p.density, "kg/m^3");
+  write_scalar_record(f, base + "/enthalpy", p.enthalpy, "J/kg");
+  write_scalar_record(f, base + "/temperature", p.temperature, "K");
+  write_scalar_record(f, base + "/smoothing_length", p.smoothing_length, "m");
+  write_integer_record(f, base + "/kind", p.kind);
+  write_integer_record(f, base + "/node_id", p.node_id);
+  write_integer_record(f, base + "/id", p.id);
+  std::vector<std::string> extras;
+  for (const auto& [name, e] : p.extra) {
+    write_scalar_record(f, base + "/" + name, e.values, e.unit);
+    extras.push_back(name);
+  }
+  f.set_attr(base, "extra_records", extras);
+}
+
+
+}  // namespace
+
+std::string to_string(Stage s) { return stage_names[static_cast<int>(s)]; }
+
+Stage stage_from_string(const std::string& s) {
+  for (int i = 0; i < 5; ++i)
+    if (s == stage_names[i]) return static_cast<Stage>(i);
+  throw InputError("unknown stage '" + s + "', expected mesh, heat, seed, sph or pores");
+}
+
+// ---------------------------------------------------------------- Series
+
+void Series::add_column(std::string name, std::string unit) {
+  if (rows() != 0) throw RunError("series: cannot add column '" + name + "' after rows");
+  names.push_back(std::move(name));
+  units.push_back(std::move(unit));
+  columns.emplace_back();
+}
+
+void Series::add_row(const std::vector<double>& row) {
+  if (row.size() != columns.size())
+    throw RunError("series: row of " + std::to_string(row.size()) + " values for " +
+                   std::to_string(columns.size()) + " columns");
+  for (std::size_t i = 0; i < row.size(); ++i) columns[i].push_back(row[i]);
+}
+
+const std::vector<double>& Series::column(const std::string& name) const {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return columns[i];
+  throw InputError("series has no column '" + name + "'");
+}
+
+// ---------------------------------------------------------------- writer
+
+CheckpointWriter::CheckpointWriter(AtomicOutput output, std::unique_ptr<h5::File> file)
+    : output_(std::move(output)), file_(std::move(file)) {}
+
+CheckpointWriter::CheckpointWriter(const fs::path& target, const Header& header)
+    : output_(target) {
+  for (const auto& in : header.inputs)
+    if (fs::exists(in) && fs::exists(target) && fs::equivalent(in, target))
+      throw InputError(target.string() + ": output would overwrite its own input");
+  file_ = std::make_unique<h5::File>(h5::File::create(output_.temporary()));
+  write_header(header);
+}
+
+std::unique_ptr<CheckpointWriter> CheckpointWriter::append(const fs::path& existing,
+                                                          const fs::path& target,
+                                                          const Header& header) {
+  {
+    CheckpointReader check(existing, {header.stage});
+    if (check.tool() != header.tool)
+      throw InputError(existing.string() + ": written by " + check.tool() + ", cannot be continued by " + header.tool);
+  }
+  AtomicOutput out(target);
+  fs::copy_file(existing, out.temporary(), fs::copy_options::overwrite_existing);
+  auto file = std::make_unique<h5::File>(h5::File::open_rw(out.temporary()));
+  std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(std::move(out), std::move(file)));
+  w->file().set_attr("/", "config", header.config);
+  w->file().set_attr("/", "status", std::string("incomplete"));
+  return w;
+}
+
+CheckpointWriter::~CheckpointWriter() {
+  if (file_) file_->close();  // AtomicOutput then removes the uncommitted temporary file
+}
+
+void CheckpointWriter::write_header(const Header& h) {
+  h5::File& f = *file_;
+  f.set_attr("/", "schema", std::string(schema_name));
+  f.set_attr("/", "schema_version", schema_version);
+  f.set_attr("/", "stage", to_string(h.stage));
+  f.set_attr("/", "tool", h.tool);
+  f.set_attr("/", "tool_version", version());
+  f.set_attr("/", "source_revision", source_revision());
+  f.set_attr("/", "config", h.config);
+  f.set_attr("/", "status", std::string("incomplete"));
+  // openPMD 1.1 base standard attributes (particles only; the FE mesh lives beside /data).
+  f.set_attr("/", "openPMD", std::string("1.1.0"));
+  f.set_attr("/", "openPMDextension", std::int64_t{0});
+  f.set_attr("/", "basePath", std::string("/data/%T/"));
+  f.set_attr("/", "particlesPath", std::string("particles/"));
+  f.set_attr("/", "iterationEncoding", std::string("groupBased"));
+  f.set_attr("/", "iterationFormat", std::string("/data/%T/"));
+  f.set_attr("/", "software", std::string("Solidus ") + h.tool);
+  f.set_attr("/", "softwareVersion", version());
+
+  // Provenance: each input's own chain, then the input itself.
+  std::vector<ProvenanceEntry> chain;
+  for (const auto& in : h.inputs) {
+    CheckpointReader r(in);
+    for (auto& e : r.provenance())
+      if (std::none_of(chain.begin(), chain.end(), [&](const auto& c) { return c.sha256 == e.sha256; }))
+        chain.push_back(e);
+    chain.push_back({to_string(r.stage()), r.tool(), r.tool_version(), r.source_revision(),
+                     in.string(), sha256_of_file(in), r.config()});
+  }
+  f.ensure_group("/provenance");
+  std::vector<std::string> cols[7];
+  for (const auto& e : chain) {
+    cols[0].push_back(e.stage); cols[1].push_back(e.tool); cols[2].push_back(e.tool_version);
+    cols[3].push_back(e.source_revision); cols[4].push_back(e.path); cols[5].push_back(e.sha256);
+    cols[6].push_back(e.config);
+  }
+  const char* names[] = {"stage", "tool", "tool_version", "source_revision", "path", "sha256", "config"};
+  for (int i = 0; i < 7; ++i) f.write_strings(std::string("/provenance/") + names[i], cols[i]);
+}
+
+void CheckpointWriter::write_mesh(const mesh::TetMesh& m) {
+  m.validate(output_.target().string() + ": mesh");
+  h5::File& f = *file_;
+  std::vector<double> xyz;
+  xyz.reserve(3 * m.nodes.size());
+  for (const auto& p : m.nodes) { xyz.push_back(p.x()); xyz.push_back(p.y()); xyz.push_back(p.z()); }
+  require_finite(xyz, f.where("/mesh/nodes"));
+  f.write("/mesh/nodes", xyz, {static_cast<std::int64_t>(m.nodes.size()), 3}, "m");
+  std::vector<std::int32_t> tets;
+  tets.reserve(4 * m.tets.size());
+  for (const auto& t : m.tets) tets.insert(tets.end(), t.begin(), t.end());
+  f.write("/mesh/tetrahedra", tets, {static_cast<std::int64_t>(m.tets.size()), 4});
+  if (!m.tet_regions.empty()) {
+    f.write("/mesh/tet_regions", std::vector<std::int32_t>(m.tet_regions), {static_cast<std::int64_t>(m.tet_regions.size())});
+    f.write_strings("/mesh/region_names", m.region_names);
+  }
+  std::vector<std::int32_t> faces;
+  faces.reserve(3 * m.faces.size());
+  for (const auto& t : m.faces) faces.insert(faces.end(), t.begin(), t.end());
+  f.write("/mesh/boundary/faces", faces, {static_cast<std::int64_t>(m.faces.size()), 3});
+  f.write("/mesh/boundary/face_tags", std::vector<std::int32_t>(m.face_tags), {static_cast<std::int64_t>(m.face_tags.size())});
+  f.write_strings("/mesh/boundary/tag_names", m.tag_names);
+  f.ensure_group("/mesh/node_sets");
+  for (const auto& [name, set] : m.node_sets)
+    f.write("/mesh/node_sets/" + name, std::vector<std::int32_t>(set), {static_cast<std::int64_t>(set.size())});
+}
+
+void CheckpointWriter::write_snapshot(const Snapshot& s) {
+  h5::File& f = *file_;
+  const std::string base = step_path(s.step);
+  f.remove(base);
+  f.ensure_group(base);
+  f.set_attr(base, "time", s.time);
+  f.set_attr(base, "dt", s.dt);
+  f.set_attr(base, "timeUnitSI", 1.0);
+  auto write_fields = [&](const std::map<std::string, Field>& fields, const char* kind,
+                          const char* count_path) {
+    if (fields.empty()) return;
+    if (!f.exists(count_path))
+      throw RunError(f.where(base) + std::string(kind) + " fields need the mesh written first");
+    const auto count = f.shape_of(count_path)[0];
+    for (const auto& [name, field] : fields) {
+      const std::string p = base + "/mesh/" + kind + "/" + name;
+      if (field.components < 1 ||
+          static_cast<std::int64_t>(field.values.size()) != count * field.components)
+        throw RunError(f.where(p) + std::to_string(field.values.size()) + " values, expected " +
+                       std::to_string(count) + " x " + std::to_string(field.components));
+      require_finite(field.values, f.where(p));
+      h5::Shape shape{count};
+      if (field.components > 1) shape.push_back(field.components);
+      f.write(p, field.values, shape, field.unit);
+    }
+  };
+  write_fields(s.nodal, "nodal", "/mesh/nodes");
+  write_fields(s.element, "element", "/mesh/tetrahedra");
+  for (const auto& [species, p] : s.particles) write_particles(f, base + "/particles/" + species, p);
+}
+
+void CheckpointWriter::write_series(const std::string& name, const Series& s) {
+  h5::File& f = *file_;
+  const std::string base = "/series/" + name;
+  f.remove(base);
+  f.ensure_group(base);
+  if (s.units.size() != s.names.size() || s.columns.size() != s.names.size())
+    throw RunError(f.where(base) + "names, units and columns differ in number");
+  for (std::size_t i = 0; i < s.names.size(); ++i) {
+    if (s.columns[i].size() != s.rows())
+      throw RunError(f.where(base) + "columns of unequal length");
+    f.write(base + "/" + s.names[i], s.columns[i], {static_cast<std::int64_t>(s.rows())}, s.units[i]);
+  }
+  f.set_attr(base, "columns", s.names);
+}
+
+void CheckpointWriter::write_state(const std::string& solver, const SolverState& st) {
+  h5::File& f = *file_;
+  const std::string base = "/state/" + solver;
+  f.remove(base);
+  f.ensure_group(base + "/reals");
+  f.ensure_group(base + "/integers");
+  f.ensure_group(base + "/text");
+  for (const auto& [k, v] : st.reals) {
+    require_finite(v, f.where(base + "/reals/" + k));
+    f.write(base + "/reals/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
+  }
+  for (const auto& [k, v] : st.integers)
+    f.write(base + "/integers/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
+  for (const auto& [k, v] : st.text) f.write_strings(base + "/text/" + k, {v});
+}
+
+void CheckpointWriter::set_status(const std::string& status) { file_->set_attr("/", "status", status); }
+
+void CheckpointWriter::flush() { file_->flush(); }
+
+void CheckpointWriter::commit() {
+  if (file_->attr_string("/", "status") == "incomplete") set_status("complete");
+  const std::string xmf = xdmf_for(*file_, output_.target().filename().string());
+  file_->flush();
+  file_->close();
+  output_.commit();
+  write_text_atomically(fs::path(output_.target().string() + ".xmf"), xmf);
+}
+
+// ---------------------------------------------------------------- reader
+
+CheckpointReader::CheckpointReader(const fs::path& path, const std::set<Stage>& accepted)
+    : file_(h5::File::open_read(path)) {
+  const auto where = path.string() + ": ";
+  if (!file_.has_attr("/", "schema"))
+    throw InputError(where + "not a Solidus checkpoint (no 'schema' attribute at the root)");
+  const auto schema = file_.attr_string("/", "schema");
+  if (schema != schema_name)
+    throw InputError(where + "schema is '" + schema + "', expected '" + schema_name + "'");
+  if (!file_.has_attr("/", "schema_version"))
+    throw InputError(where + "no 'schema_version' attribute at the root");
+  const auto v = file_.attr_int("/", "schema_version");
+  if (v != schema_version)
+    throw InputError(where + "schema version " + std::to_string(v) + ", this build reads version " +
+                     std::to_string(schema_version));
+  for (const char* a : {"stage", "tool", "tool_version", "source_revision", "config", "status"})
+    if (!file_.has_attr("/", a)) throw InputError(where + "missing root attribute '" + a + "'");
+  stage_ = stage_from_string(file_.attr_string("/", "stage"));
+  if (!accepted.empty() && !accepted.count(stage_)) {
+    std::string names;
+    for (Stage s : accepted) names += (names.empty() ? "" : " or ") + to_string(s);
+    throw InputError(where + "is a '" + to_string(stage_) + "' checkpoint, expected " + names);
+  }
+}
+
+std::string CheckpointReader::tool() const { return file_.attr_string("/", "tool"); }
+std::string CheckpointReader::tool_version() const { return file_.attr_string("/", "tool_version"); }
+std::string CheckpointReader::source_revision() const { return file_.attr_string("/", "source_revision"); }
+std::string CheckpointReader::config() const { return file_.attr_string("/", "config"); }
+std::string CheckpointReader::status() const { return file_.attr_string("/", "status"); }
+
+std::vector<ProvenanceEntry> CheckpointReader::provenance() const {
+  std::vector<ProvenanceEntry> out;
+  if (!file_.exists("/provenance/sha256")) return out;
+  const char* names[] = {"stage", "tool", "tool_version", "source_revision", "path", "sha256", "config"};
+  std::vector<std::string> cols[7];
+  for (int i = 0; i < 7; ++i) cols[i] = file_.read_strings(std::string("/provenance/") + names[i]);
+  for (int i = 1; i < 7; ++i)
+    if (cols[i].size() != cols[0].size())
+      throw InputError(file_.where("/provenance") + "columns of unequal length");
+  for (std::size_t r = 0; r < cols[0].size(); ++r)
+    out.push_back({cols[0][r], cols[1][r], cols[2][r], cols[3][r], cols[4][r], cols[5][r], cols[6][r]});
+  return out;
+}
+
+bool CheckpointReader::has_mesh() const { return file_.exists("/mesh/nodes"); }
+
+mesh::TetMesh CheckpointReader::read_mesh() const {
+  if (!has_mesh()) throw InputError(file_.where("/mesh") + "missing group (this checkpoint has no mesh)");
+  mesh::TetMesh m;
+  h5::Shape s;
+  const auto xyz = file_.read_doubles("/mesh/nodes", {h5::any, 3}, &s);
+  m.nodes.resize(static_cast<std::size_t>(s[0]));
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) m.nodes[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+  const auto tets = file_.read_int32("/mesh/tetrahedra", {h5::any, 4}, &s);
+  m.tets.resize(static_cast<std::size_t>(s[0]));
+  for (std::size_t i = 0; i < m.tets.size(); ++i)
+    for (int k = 0; k < 4; ++k) m.tets[i][k] = tets[4 * i + k];
+  if (file_.exists("/mesh/tet_regions")) {
+    m.tet_regions = file_.read_int32("/mesh/tet_regions", {static_cast<std::int64_t>(m.tets.size())});
+    m.region_names = file_.read_strings("/mesh/region_names");
+  }
+  const auto faces = file_.read_int32("/mesh/boundary/faces", {h5::any, 3}, &s);
+  m.faces.resize(static_cast<std::size_t>(s[0]));
+  for (std::size_t i = 0; i < m.faces.size(); ++i)
+    for (int k = 0; k < 3; ++k) m.faces[i][k] = faces[3 * i + k];
+  m.face_tags = file_.read_int32("/mesh/boundary/face_tags", {static_cast<std::int64_t>(m.faces.size())});
+  m.tag_names = file_.read_strings("/mesh/boundary/tag_names");
+  for (const auto& name : file_.children("/mesh/node_sets"))
+    m.node_sets[name] = file_.read_int32("/mesh/node_sets/" + name, {h5::any});
+  m.validate(file_.path().string() + ": /mesh");
+  node_count_ = m.nodes.size();
+  tet_count_ = m.tets.size();
+  return m;
+}
+
+std::vector<StepInfo> CheckpointReader::steps() const {
+  std::vector<StepInfo> out;
+  for (const auto& name : file_.children("/data")) {
+    StepInfo si;
+    try {
+      std::size_t used = 0;
+      si.step = std::stoll(name, &used);
+      if (used != name.size()) throw std::invalid_argument(name);
+    } catch (const std::exception&) {
+      throw InputError(file_.where("/data/" + name) + "step group name is not an integer");
+    }
+    const std::string base = "/data/" + name;
+    si.time = file_.attr_double(base, "time");
+    si.dt = file_.attr_double(base, "dt");
+    si.nodal = file_.children(base + "/mesh/nodal");
+    si.element = file_.children(base + "/mesh/element");
+    si.species = file_.children(base + "/particles");
+    out.push_back(std::move(si));
+  }
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.step < b.step; });
+  return out;
+}
+
+std::int64_t CheckpointReader::resolve_step(std::int64_t step) const {
+  const auto all = steps();
+  if (all.empty()) throw InputError(file_.where("/data") + "no snapshots in this checkpoint");
+  if (step < 0) return all.back().step;
+  for (const auto& s : all)
+    if (s.step == step) return step;
+  throw InputError(file_.where(step_path(step)) + "no such step (steps " + std::to_string(all.front().step) +
+                   ".." + std::to_string(all.back().step) + ")");
+}
+
+Field CheckpointReader::read_nodal(std::int64_t step, const std::string& name) const {
+  const std::string p = step_path(resolve_step(step)) + "/mesh/nodal/" + name;
+  if (!node_count_) node_count_ = static_cast<std::size_t>(file_.shape_of("/mesh/nodes").at(0));
+  if (!file_.exists(p)) throw InputError(file_.where(p) + "missing nodal field '" + name + "'");
+  Field fld;
+  h5::Shape s;
+  const auto shape = file_.shape_of(p);
+  h5::Shape expected{static_cast<std::int64_t>(*node_count_)};
+  if (shape.size() == 2) expected.push_back(h5::any);
+  fld.values = file_.read_doubles(p, expected, &s);
+  fld.components = s.size() == 2 ? static_cast<int>(s[1]) : 1;
+  fld.unit = file_.attr_string(p, "unit");
+  return fld;
+}
+
+Snapshot CheckpointReader::read_snapshot(std::int64_t step) const {
+  step = resolve_step(step);
+  Snapshot snap;
+  snap.step = step;
+  const std::string base = step_path(step);
+  snap.time = file_.attr_double(base, "time");
+  snap.dt = file_.attr_double(base, "dt");
+  for (const auto& n : file_.children(base + "/mesh/nodal")) snap.nodal[n] = read_nodal(step, n);
+  if (!tet_count_ && file_.exists("/mesh/tetrahedra"))
+    tet_count_ = static_cast<std::size_t>(file_.shape_of("/mesh/tetrahedra").at(0));
+  for (const auto& n : file_.children(base + "/mesh/element")) {
+    const std::string p = base + "/mesh/element/" + n;
+    Field fld;
+    h5::Shape s;
+    const auto shape = file_.shape_of(p);
+    h5::Shape expected{static_cast<std::int64_t>(tet_count_.value_or(0))};
+    if (shape.size() == 2) expected.push_back(h5::any);
+    fld.values = file_.read_doubles(p, expected, &s);
+    fld.components = s.size() == 2 ? static_cast<int>(s[1]) : 1;
+    fld.unit = file_.attr_string(p, "unit");
+    snap.element[n] = std::move(fld);
+  }
+  for (const auto& sp : file_.children(base + "/particles")) snap.particles[sp] = read_particles(step, sp);
+  return snap;
+}
+
+particles::ParticleSet CheckpointReader::read_particles(std::int64_t step, const std::string& species) const {
+  const std::string base = step_path(resolve_step(step)) + "/particles/" + species;
+  if (!file_.exists(base)) throw InputError(file_.where(base) + "missing particle species '" + species + "'");
+  particles::ParticleSet p;
+  h5::Shape s;
+  p.x = file_.read_doubles(base + "/position/x", {h5::any}, &s);
+  const h5::Shape n{s[0]};
+  p.y = file_.read_doubles(base + "/position/y", n);
+  p.z = file_.read_doubles(base + "/position/z", n);
+  p.vx = file_.read_doubles(base + "/velocity/x", n);
+  p.vy = file_.read_doubles(base + "/velocity/y", n);
+  p.vz = file_.read_doubles(base + "/velocity/z", n);
+  p.mass = file_.read_doubles(base + "/mass", n);
+  p.density = file_.read_doubles(base + "/density", n);
+  p.enthalpy = file_.read_doubles(base + "/enthalpy", n);
+  p.temperature = file_.read_doubles(base + "/temperature", n);
+  p.smoothing_length = file_.read_doubles(base + "/smoothing_length", n);
+  p.kind = file_.read_int8(base + "/kind", n);
+  p.node_id = file_.read_int64(base + "/node_id", n);
+  p.id = file_.read_uint64(base + "/id", n);
+  if (file_.has_attr(base, "extra_records"))
+    for (const auto& name : file_.attr_strings(base, "extra_records")) {
+      auto& e = p.extra[name];
+      e.values = file_.read_doubles(base + "/" + name, n);
+      e.unit = file_.attr_string(base + "/" + name, "unit");
+    }
+  p.validate(file_.where(base));
+  return p;
+}
+
+std::vector<std::string> CheckpointReader::series_names() const { return file_.children("/series"); }
+
+Series CheckpointReader::read_series(const std::string& name) const {
+  const std::string base = "/series/" + name;
+  if (!file_.is_group(base)) throw InputError(file_.where(base) + "missing series '" + name + "'");
+  Series s;
+  const auto cols = file_.attr_strings(base, "columns");
+  std::int64_t rows = h5::any;
+  for (const auto& c : cols) {
+    h5::Shape shape;
+    // Series may hold NaN for "not measured" (documented in docs/checkpoint-format.md).
+    auto v = file_.read_doubles(base + "/" + c, {rows}, &shape, /*allow_nonfinite=*/true);
+    rows = shape[0];
+    s.names.push_back(c);
+    s.units.push_back(file_.attr_string(base + "/" + c, "unit"));
+    s.columns.push_back(std::move(v));
+  }
+  return s;
+}
+
+bool CheckpointReader::has_state(const std::string& solver) const { return file_.is_group("/state/" + solver); }
+
+SolverState CheckpointReader::read_state(const std::string& solver) const {
+  const std::string base = "/state/" + solver;
+  if (!has_state(solver)) throw InputError(file_.where(base) + "missing solver state '" + solver + "'");
+  SolverState st;
+  for (const auto& k : file_.children(base + "/reals")) st.reals[k] = file_.read_doubles(base + "/reals/" + k, {h5::any});
+  for (const auto& k : file_.children(base + "/integers")) st.integers[k] = file_.read_int64(base + "/integers/" + k, {h5::any});
+  for (const auto& k : file_.children(base + "/text")) {
+    auto v = file_.read_strings(base + "/text/" + k);
+    st.text[k] = v.empty() ? "" : v.front();
+  }
+  return st;
+}
+
+}  // namespace solidus::io

@@ -1,0 +1,176 @@
+#pragma once
+// The Solidus checkpoint: one HDF5 file per stage output, specified in docs/checkpoint-format.md.
+//
+//   /                      attrs: schema, schema_version, stage, tool, tool_version,
+//                                 source_revision, config (resolved options, INI text), status,
+//                                 openPMD attrs (openPMD, basePath, particlesPath, ...)
+//   /provenance/           one row per ancestor stage, oldest first (stage, tool, tool_version,
+//                          source_revision, path, sha256, config): the chain back to the mesh
+//   /mesh/                 nodes (N,3) m, tetrahedra (M,4), tet_regions, region_names,
+//                          boundary/faces (F,3), boundary/face_tags (F), boundary/tag_names,
+//                          node_sets/<name>
+//   /data/<step>/          attrs time, dt (s); openPMD iteration
+//       mesh/nodal/<f>     nodal field (N) or (N,c), attr unit
+//       mesh/element/<f>   element field (M) or (M,c), attr unit
+//       particles/<sp>/    openPMD species: position/{x,y,z}, velocity/{x,y,z}, mass, density,
+//                          enthalpy, temperature, smoothing_length, kind, node_id, id, extras
+//   /series/<name>/        a table: one 1-D dataset per column (attr unit), attr columns
+//   /state/<solver>/       everything a solver needs to resume bit-exactly
+//
+// An XDMF file (<target>.xmf) is written beside each checkpoint on commit().
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/atomic_output.hpp"
+#include "io/h5.hpp"
+#include "mesh/tet_mesh.hpp"
+#include "particles/particle_set.hpp"
+
+namespace solidus::io {
+
+inline constexpr const char* schema_name = "solidus-checkpoint";
+inline constexpr std::int64_t schema_version = 1;
+
+enum class Stage { mesh, heat, seed, sph, pores };
+std::string to_string(Stage s);
+Stage stage_from_string(const std::string& s);  // InputError on an unknown name
+
+struct ProvenanceEntry {
+  std::string stage, tool, tool_version, source_revision, path, sha256, config;
+};
+
+// What a writing tool says about itself; provenance is derived from `inputs`.
+struct Header {
+  Stage stage = Stage::mesh;
+  std::string tool;                         // e.g. "solidus-heat"
+  std::string config;                       // complete resolved configuration (CLI11 INI text)
+  std::vector<std::filesystem::path> inputs;  // input checkpoints read by the stage
+};
+
+// A nodal or element field: `components` values per entity, row-major.
+struct Field {
+  std::string unit;
+  std::vector<double> values;
+  int components = 1;
+};
+
+// One time step's content. Any part may be empty.
+struct Snapshot {
+  std::int64_t step = 0;
+  double time = 0.0;  // s
+  double dt = 0.0;    // s
+  std::map<std::string, Field> nodal;    // length node_count * components
+  std::map<std::string, Field> element;  // length tet_count * components
+  std::map<std::string, particles::ParticleSet> particles;  // by species name
+};
+
+// A table of equal-length columns (probe temperatures, energy balance...).
+struct Series {
+  std::vector<std::string> names;
+  std::vector<std::string> units;
+  std::vector<std::vector<double>> columns;
+
+  void add_column(std::string name, std::string unit);
+  // Appends a row; `row.size()` must equal the number of columns.
+  void add_row(const std::vector<double>& row);
+  std::size_t rows() const { return columns.empty() ? 0 : columns.front().size(); }
+  const std::vector<double>& column(const std::string& name) const;  // InputError if absent
+};
+
+// Solver state for bit-exact resume: arrays of doubles / integers and text, by name.
+struct SolverState {
+  std::map<std::string, std::vector<double>> reals;
+  std::map<std::string, std::vector<std::int64_t>> integers;
+  std::map<std::string, std::string> text;
+};
+
+// Writes a checkpoint to a temporary file beside `target`; nothing appears at `target`
+// until commit(). Destroying an uncommitted writer removes the temporary file.
+class CheckpointWriter {
+ public:
+  CheckpointWriter(const std::filesystem::path& target, const Header& header);
+  // Continues an unfinished or finished checkpoint (resume): its content is copied to the
+  // temporary file, which is then appended to. Stage and tool must match the header.
+  static std::unique_ptr<CheckpointWriter> append(const std::filesystem::path& existing,
+                                                  const std::filesystem::path& target,
+                                                  const Header& header);
+  ~CheckpointWriter();
+
+  void write_mesh(const mesh::TetMesh& mesh);
+  // Copies the mesh (and nothing else) from a reader's file (seed/sph carry the mesh forward).
+  void write_snapshot(const Snapshot& snapshot);
+  void write_series(const std::string& name, const Series& series);  // replaces an existing one
+  void write_state(const std::string& solver, const SolverState& state);  // replaces
+  // "complete" by default; a solver that stopped itself sets e.g. "stopped: density runaway at step 1200".
+  void set_status(const std::string& status);
+  // Flushes to disk without committing (long runs: the temp file then holds every snapshot so far).
+  void flush();
+  // Writes the XDMF, closes, fsyncs and renames both files into place.
+  void commit();
+
+  h5::File& file() { return *file_; }
+  const std::filesystem::path& target() const { return output_.target(); }
+
+ private:
+  CheckpointWriter(AtomicOutput output, std::unique_ptr<h5::File> file);
+  void write_header(const Header& header);
+  AtomicOutput output_;
+  std::unique_ptr<h5::File> file_;
+};
+
+struct StepInfo {
+  std::int64_t step = 0;
+  double time = 0.0, dt = 0.0;
+  std::vector<std::string> nodal, element, species;
+};
+
+// Opens and validates a checkpoint: HDF5, schema name and version, and (when given) one of
+// the accepted stages. Every read validates shape and finiteness; errors are InputError
+// naming the file and the dataset.
+class CheckpointReader {
+ public:
+  explicit CheckpointReader(const std::filesystem::path& path,
+                            const std::set<Stage>& accepted_stages = {});
+
+  const std::filesystem::path& path() const { return file_.path(); }
+  Stage stage() const { return stage_; }
+  std::string tool() const;
+  std::string tool_version() const;
+  std::string source_revision() const;
+  std::string config() const;
+  std::string status() const;
+  std::vector<ProvenanceEntry> provenance() const;
+
+  bool has_mesh() const;
+  mesh::TetMesh read_mesh() const;
+
+  std::vector<StepInfo> steps() const;  // sorted by step number
+  // Step numbers: `step` < 0 means the last one. InputError if there is none.
+  std::int64_t resolve_step(std::int64_t step) const;
+  Snapshot read_snapshot(std::int64_t step) const;  // all fields and species of that step
+  Field read_nodal(std::int64_t step, const std::string& name) const;
+  particles::ParticleSet read_particles(std::int64_t step, const std::string& species) const;
+
+  std::vector<std::string> series_names() const;
+  Series read_series(const std::string& name) const;
+  bool has_state(const std::string& solver) const;
+  SolverState read_state(const std::string& solver) const;
+
+  const h5::File& file() const { return file_; }
+
+ private:
+  h5::File file_;
+  Stage stage_ = Stage::mesh;
+  mutable std::optional<std::size_t> node_count_, tet_count_;
+};
+
+// The XDMF text for a checkpoint (written by commit(); exposed for tests).
+std::string xdmf_for(const h5::File& file, const std::string& h5_file_name);
+
+}  // namespace solidus::io

@@ -1,0 +1,101 @@
+#include "io/describe.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace solidus::io {
+
+std::string describe(const CheckpointReader& r, bool verbose) {
+  std::ostringstream o;
+  o.precision(6);
+  o << r.path().string() << ": Solidus checkpoint, schema " << schema_name << " v" << schema_version << "\n";
+  o << "  stage:      " << to_string(r.stage()) << " (written by " << r.tool() << " " << r.tool_version()
+    << ", source " << r.source_revision() << ")\n";
+  o << "  status:     " << r.status() << "\n";
+  const auto chain = r.provenance();
+  if (chain.empty()) {
+    o << "  provenance: none (first stage)\n";
+  } else {
+    o << "  provenance: " << chain.size() << " ancestor" << (chain.size() > 1 ? "s" : "") << ", oldest first\n";
+    for (const auto& e : chain)
+      o << "    " << e.stage << "  " << e.path << "  sha256 " << e.sha256.substr(0, 16) << "…  (" << e.tool << " "
+        << e.tool_version << ")\n";
+  }
+  if (r.has_mesh()) {
+    const auto m = r.read_mesh();
+    o << "  mesh:       " << m.node_count() << " nodes, " << m.tet_count() << " tetrahedra, "
+      << m.faces.size() << " boundary faces\n";
+    std::vector<std::size_t> per_tag(m.tag_names.size(), 0);
+    for (auto t : m.face_tags) ++per_tag[static_cast<std::size_t>(t)];
+    o << "    boundary tags:";
+    for (std::size_t i = 0; i < m.tag_names.size(); ++i) o << " " << m.tag_names[i] << " (" << per_tag[i] << ")";
+    o << "\n";
+    if (!m.node_sets.empty()) {
+      o << "    node sets:";
+      for (const auto& [n, s] : m.node_sets) o << " " << n << " (" << s.size() << ")";
+      o << "\n";
+    }
+    if (!m.region_names.empty()) {
+      o << "    regions:";
+      for (const auto& n : m.region_names) o << " " << n;
+      o << "\n";
+    }
+  } else {
+    o << "  mesh:       none\n";
+  }
+  const auto steps = r.steps();
+  if (steps.empty()) {
+    o << "  snapshots:  none\n";
+  } else {
+    o << "  snapshots:  " << steps.size() << ", steps " << steps.front().step << ".." << steps.back().step
+      << ", t = " << steps.front().time << " .. " << steps.back().time << " s\n";
+    const auto& last = steps.back();
+    if (!last.nodal.empty() || !last.element.empty()) {
+      o << "    fields (last):";
+      for (const auto& n : last.nodal) o << " " << n << " [node]";
+      for (const auto& n : last.element) o << " " << n << " [element]";
+      o << "\n";
+    }
+    for (const auto& sp : last.species) {
+      const auto p = r.read_particles(last.step, sp);
+      std::size_t kinds[3] = {0, 0, 0};
+      for (auto k : p.kind) ++kinds[static_cast<std::size_t>(k)];
+      o << "    particles '" << sp << "' (last): " << p.size() << " (" << kinds[0] << " fluid, " << kinds[1]
+        << " boundary, " << kinds[2] << " FE-coupled)";
+      if (!p.extra.empty()) {
+        o << "; extra records:";
+        for (const auto& [n, e] : p.extra) o << " " << n << " [" << e.unit << "]";
+      }
+      o << "\n";
+    }
+    if (verbose)
+      for (const auto& s : steps) {
+        o << "    step " << s.step << "  t = " << s.time << " s  dt = " << s.dt << " s";
+        for (const auto& sp : s.species) o << "  " << sp;
+        o << "\n";
+      }
+  }
+  const auto series = r.series_names();
+  if (series.empty()) {
+    o << "  series:     none\n";
+  } else {
+    o << "  series:\n";
+    for (const auto& n : series) {
+      const auto s = r.read_series(n);
+      o << "    " << n << ": " << s.rows() << " rows;";
+      for (std::size_t i = 0; i < s.names.size(); ++i) o << " " << s.names[i] << " [" << s.units[i] << "]";
+      o << "\n";
+    }
+  }
+  const auto& f = r.file();
+  const auto solvers = f.children("/state");
+  if (!solvers.empty()) {
+    o << "  resume state:";
+    for (const auto& s : solvers) o << " " << s;
+    o << "\n";
+  }
+  if (verbose) o << "  configuration:\n" << r.config() << "\n";
+  return o.str();
+}
+
+}  // namespace solidus::io

@@ -1,0 +1,466 @@
+#include "io/h5.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace solidus::h5 {
+namespace fs = std::filesystem;
+
+namespace {
+
+// HDF5 prints its own error stack by default; our messages replace it.
+void silence_hdf5_errors() {
+  static std::once_flag once;
+  std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+void close_any(hid_t id) {
+  if (id < 0) return;
+  switch (H5Iget_type(id)) {
+    case H5I_FILE: H5Fclose(id); break;
+    case H5I_GROUP: H5Gclose(id); break;
+    case H5I_DATASET: H5Dclose(id); break;
+    case H5I_DATASPACE: H5Sclose(id); break;
+    case H5I_DATATYPE: H5Tclose(id); break;
+    case H5I_ATTR: H5Aclose(id); break;
+    case H5I_GENPROP_LST: H5Pclose(id); break;
+    default: H5Oclose(id); break;
+  }
+}
+
+// Object-creation properties with timestamps off: two equal runs give h5diff-equal files
+// (and byte-equal ones, as far as HDF5 allows).
+Handle group_creation_plist() {
+  Handle p(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_obj_track_times(p.get(), 0);
+  return p;
+}
+Handle dataset_creation_plist() {
+  Handle p(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(p.get(), 0);
+  return p;
+}
+
+Handle vlen_string_type() {
+  Handle t(H5Tcopy(H5T_C_S1));
+  H5Tset_size(t.get(), H5T_VARIABLE);
+  H5Tset_cset(t.get(), H5T_CSET_UTF8);
+  return t;
+}
+
+std::vector<std::string> split_path(const std::string& p) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : p) {
+    if (c == '/') {
+      if (!cur.empty()) parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(c);
+    }
+  }
+  if (!cur.empty()) parts.push_back(cur);
+  return parts;
+}
+
+std::string parent_of(const std::string& p) {
+  const auto pos = p.find_last_of('/');
+  if (pos == std::string::npos || pos == 0) return "/";
+  return p.substr(0, pos);
+}
+
+Handle dataspace_for(const Shape& shape) {
+  if (shape.empty()) return Handle(H5Screate(H5S_SCALAR));
+  std::vector<hsize_t> dims(shape.begin(), shape.end());
+  return Handle(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+}
+
+std::size_t element_count(const Shape& shape) {
+  std::size_t n = 1;
+  for (auto d : shape) n *= static_cast<std::size_t>(d);
+  return n;
+}
+
+template <class T>
+hid_t native_type();
+template <> hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
+template <> hid_t native_type<float>() { return H5T_NATIVE_FLOAT; }
+template <> hid_t native_type<std::int64_t>() { return H5T_NATIVE_INT64; }
+template <> hid_t native_type<std::int32_t>() { return H5T_NATIVE_INT32; }
+template <> hid_t native_type<std::int8_t>() { return H5T_NATIVE_INT8; }
+template <> hid_t native_type<std::uint64_t>() { return H5T_NATIVE_UINT64; }
+
+}  // namespace
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_;
+    o.id_ = H5I_INVALID_HID;
+  }
+  return *this;
+}
+
+void Handle::reset() {
+  if (id_ >= 0) close_any(id_);
+  id_ = H5I_INVALID_HID;
+}
+
+std::string shape_to_string(const Shape& s) {
+  std::ostringstream o;
+  o << '(';
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (i) o << ", ";
+    if (s[i] == any) o << "any"; else o << s[i];
+  }
+  if (s.size() == 1) o << ',';
+  o << ')';
+  return o.str();
+}
+
+File File::create(const fs::path& path) {
+  silence_hdf5_errors();
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  H5Pset_obj_track_times(fcpl.get(), 0);  // the root group's timestamps
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT);
+  if (id < 0) throw RunError(path.string() + ": cannot create HDF5 file");
+  return File(Handle(id), path);
+}
+
+File File::open_read(const fs::path& path) {
+  silence_hdf5_errors();
+  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
+  if (fs::is_directory(path)) throw InputError(path.string() + ": is a directory, expected an HDF5 checkpoint");
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw InputError(path.string() + ": not an HDF5 file (expected a Solidus checkpoint)");
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (id < 0) throw InputError(path.string() + ": cannot open HDF5 file");
+  return File(Handle(id), path);
+}
+
+File File::open_rw(const fs::path& path) {
+  silence_hdf5_errors();
+  if (H5Fis_hdf5(path.c_str()) <= 0)
+    throw InputError(path.string() + ": not an HDF5 file (expected a Solidus checkpoint)");
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) throw InputError(path.string() + ": cannot open HDF5 file for writing");
+  return File(Handle(id), path);
+}
+
+void File::flush() { H5Fflush(id(), H5F_SCOPE_GLOBAL); }
+
+std::string File::where(const std::string& object) const {
+  return path_.string() + ": " + object + ": ";
+}
+
+bool File::exists(const std::string& object_path) const {
+  if (object_path == "/" || object_path.empty()) return true;
+  std::string cur;
+  for (const auto& part : split_path(object_path)) {
+    cur += "/" + part;
+    if (H5Lexists(id(), cur.c_str(), H5P_DEFAULT) <= 0) return false;
+  }
+  return true;
+}
+
+bool File::is_group(const std::string& object_path) const {
+  if (!exists(object_path)) return false;
+  H5O_info_t info;
+  if (H5Oget_info_by_name2(id(), object_path.c_str(), &info, H5O_INFO_BASIC, H5P_DEFAULT) < 0)
+    return false;
+  return info.type == H5O_TYPE_GROUP;
+}
+
+void File::ensure_group(const std::string& group_path) {
+  std::string cur;
+  for (const auto& part : split_path(group_path)) {
+    cur += "/" + part;
+    if (H5Lexists(id(), cur.c_str(), H5P_DEFAULT) > 0) continue;
+    Handle gcpl = group_creation_plist();
+    Handle g(H5Gcreate2(id(), cur.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT));
+    if (!g.valid()) throw RunError(where(cur) + "cannot create group");
+  }
+}
+
+std::vector<std::string> File::children(const std::string& group_path) const {
+  std::vector<std::string> names;
+  if (!is_group(group_path)) return names;
+  Handle g(H5Gopen2(id(), group_path.c_str(), H5P_DEFAULT));
+  H5G_info_t info;
+  H5Gget_info(g.get(), &info);
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const ssize_t len = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    std::string name(static_cast<std::size_t>(len), '\0');
+    H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT);
+    names.push_back(name);
+  }
+  return names;
+}
+
+void File::remove(const std::string& object_path) {
+  if (exists(object_path)) H5Ldelete(id(), object_path.c_str(), H5P_DEFAULT);
+}
+
+namespace {
+template <class T>
+void write_impl(File& f, const std::string& path, const std::vector<T>& data, const Shape& shape,
+                const std::string& unit) {
+  if (element_count(shape) != data.size())
+    throw RunError(f.where(path) + "internal error: data length " + std::to_string(data.size()) +
+                   " does not match shape " + shape_to_string(shape));
+  f.ensure_group(parent_of(path));
+  f.remove(path);
+  Handle space = dataspace_for(shape);
+  Handle dcpl = dataset_creation_plist();
+  Handle ds(H5Dcreate2(f.id(), path.c_str(), native_type<T>(), space.get(), H5P_DEFAULT,
+                       dcpl.get(), H5P_DEFAULT));
+  if (!ds.valid()) throw RunError(f.where(path) + "cannot create dataset");
+  if (!data.empty() &&
+      H5Dwrite(ds.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw RunError(f.where(path) + "cannot write dataset");
+  ds.reset();
+  f.set_attr(path, "unit", unit);
+}
+}  // namespace
+
+void File::write(const std::string& p, const std::vector<double>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
+void File::write(const std::string& p, const std::vector<float>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
+void File::write(const std::string& p, const std::vector<std::int64_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
+void File::write(const std::string& p, const std::vector<std::int32_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
+void File::write(const std::string& p, const std::vector<std::int8_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
+void File::write(const std::string& p, const std::vector<std::uint64_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
+
+void File::write_strings(const std::string& path, const std::vector<std::string>& data) {
+  ensure_group(parent_of(path));
+  remove(path);
+  Handle type = vlen_string_type();
+  Handle space = dataspace_for({static_cast<std::int64_t>(data.size())});
+  Handle dcpl = dataset_creation_plist();
+  Handle ds(H5Dcreate2(id(), path.c_str(), type.get(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
+  if (!ds.valid()) throw RunError(where(path) + "cannot create dataset");
+  std::vector<const char*> ptrs;
+  for (const auto& s : data) ptrs.push_back(s.c_str());
+  if (!ptrs.empty() && H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+    throw RunError(where(path) + "cannot write dataset");
+}
+
+Shape File::shape_of(const std::string& path) const {
+  if (!exists(path)) throw InputError(where(path) + "missing dataset");
+  Handle ds(H5Dopen2(id(), path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) throw InputError(where(path) + "expected a dataset");
+  Handle space(H5Dget_space(ds.get()));
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  return Shape(dims.begin(), dims.end());
+}
+
+namespace {
+bool shape_matches(const Shape& actual, const Shape& expected) {
+  if (actual.size() != expected.size()) return false;
+  for (std::size_t i = 0; i < actual.size(); ++i)
+    if (expected[i] != any && expected[i] != actual[i]) return false;
+  return true;
+}
+
+template <class T>
+std::vector<T> read_impl(const File& f, const std::string& path, const Shape& expected,
+                         Shape* shape_out, H5T_class_t expected_class, const char* class_name) {
+  const Shape shape = f.shape_of(path);
+  if (!shape_matches(shape, expected))
+    throw InputError(f.where(path) + "expected shape " + shape_to_string(expected) + ", found " +
+                     shape_to_string(shape));
+  Handle ds(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT));
+  Handle type(H5Dget_type(ds.get()));
+  if (H5Tget_class(type.get()) != expected_class)
+    throw InputError(f.where(path) + "expected " + class_name + " data");
+  std::vector<T> data(element_count(shape));
+  if (!data.empty() &&
+      H5Dread(ds.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw InputError(f.where(path) + "cannot read dataset (values out of range for " + class_name + "?)");
+  if (shape_out) *shape_out = shape;
+  return data;
+}
+}  // namespace
+
+std::vector<double> File::read_doubles(const std::string& path, const Shape& expected,
+                                       Shape* shape_out, bool allow_nonfinite) const {
+  auto d = read_impl<double>(*this, path, expected, shape_out, H5T_FLOAT, "floating-point");
+  if (!allow_nonfinite) {
+    for (std::size_t i = 0; i < d.size(); ++i)
+      if (!std::isfinite(d[i]))
+        throw InputError(where(path) + "value " + std::to_string(i) + " is " +
+                         (std::isnan(d[i]) ? "NaN" : "Inf") + ", expected finite values");
+  }
+  return d;
+}
+std::vector<std::int64_t> File::read_int64(const std::string& p, const Shape& e, Shape* s) const {
+  return read_impl<std::int64_t>(*this, p, e, s, H5T_INTEGER, "integer");
+}
+std::vector<std::int32_t> File::read_int32(const std::string& p, const Shape& e, Shape* s) const {
+  return read_impl<std::int32_t>(*this, p, e, s, H5T_INTEGER, "integer");
+}
+std::vector<std::int8_t> File::read_int8(const std::string& p, const Shape& e, Shape* s) const {
+  return read_impl<std::int8_t>(*this, p, e, s, H5T_INTEGER, "integer");
+}
+std::vector<std::uint64_t> File::read_uint64(const std::string& p, const Shape& e, Shape* s) const {
+  return read_impl<std::uint64_t>(*this, p, e, s, H5T_INTEGER, "integer");
+}
+
+std::vector<std::string> File::read_strings(const std::string& path) const {
+  const Shape shape = shape_of(path);
+  if (shape.size() != 1) throw InputError(where(path) + "expected a 1-D list of strings");
+  Handle ds(H5Dopen2(id(), path.c_str(), H5P_DEFAULT));
+  Handle ftype(H5Dget_type(ds.get()));
+  if (H5Tget_class(ftype.get()) != H5T_STRING) throw InputError(where(path) + "expected string data");
+  Handle type = vlen_string_type();
+  std::vector<char*> ptrs(static_cast<std::size_t>(shape[0]), nullptr);
+  if (!ptrs.empty() && H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
+    throw InputError(where(path) + "cannot read strings (expected variable-length UTF-8)");
+  std::vector<std::string> out;
+  for (char* p : ptrs) out.emplace_back(p ? p : "");
+  if (!ptrs.empty()) {
+    Handle space(H5Dget_space(ds.get()));
+    H5Dvlen_reclaim(type.get(), space.get(), H5P_DEFAULT, ptrs.data());
+  }
+  return out;
+}
+
+// ---- attributes
+
+namespace {
+Handle open_object(const File& f, const std::string& object) {
+  if (!f.exists(object)) throw InputError(f.where(object) + "missing object");
+  Handle o(H5Oopen(f.id(), object.c_str(), H5P_DEFAULT));
+  if (!o.valid()) throw InputError(f.where(object) + "cannot open object");
+  return o;
+}
+
+void write_attr(File& f, const std::string& object, const std::string& name, hid_t type,
+                const Shape& shape, const void* data) {
+  Handle o = open_object(f, object);
+  if (H5Aexists(o.get(), name.c_str()) > 0) H5Adelete(o.get(), name.c_str());
+  // HDF5 attributes cannot have a zero-sized simple dataspace: an empty list is a null one.
+  Handle space = (shape.size() == 1 && shape[0] == 0) ? Handle(H5Screate(H5S_NULL)) : dataspace_for(shape);
+  Handle a(H5Acreate2(o.get(), name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  const bool empty = shape.size() == 1 && shape[0] == 0;
+  if (!a.valid() || (!empty && H5Awrite(a.get(), type, data) < 0))
+    throw RunError(f.where(object) + "cannot write attribute '" + name + "'");
+}
+
+Handle open_attr(const File& f, const std::string& object, const std::string& name) {
+  Handle o = open_object(f, object);
+  if (H5Aexists(o.get(), name.c_str()) <= 0)
+    throw InputError(f.where(object) + "missing attribute '" + name + "'");
+  return Handle(H5Aopen(o.get(), name.c_str(), H5P_DEFAULT));
+}
+
+Shape attr_shape(const Handle& a) {
+  Handle space(H5Aget_space(a.get()));
+  if (H5Sget_simple_extent_type(space.get()) == H5S_NULL) return Shape{0};
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  return Shape(dims.begin(), dims.end());
+}
+}  // namespace
+
+void File::set_attr(const std::string& object, const std::string& name, const std::string& value) {
+  Handle type = vlen_string_type();
+  const char* p = value.c_str();
+  write_attr(*this, object, name, type.get(), {}, &p);
+}
+void File::set_attr(const std::string& object, const std::string& name, double value) {
+  write_attr(*this, object, name, H5T_NATIVE_DOUBLE, {}, &value);
+}
+void File::set_attr(const std::string& object, const std::string& name, std::int64_t value) {
+  write_attr(*this, object, name, H5T_NATIVE_INT64, {}, &value);
+}
+void File::set_attr(const std::string& object, const std::string& name, const std::vector<double>& value) {
+  write_attr(*this, object, name, H5T_NATIVE_DOUBLE, {static_cast<std::int64_t>(value.size())}, value.data());
+}
+void File::set_attr(const std::string& object, const std::string& name,
+                    const std::vector<std::string>& value) {
+  Handle type = vlen_string_type();
+  std::vector<const char*> ptrs;
+  for (const auto& s : value) ptrs.push_back(s.c_str());
+  write_attr(*this, object, name, type.get(), {static_cast<std::int64_t>(value.size())}, ptrs.data());
+}
+
+bool File::has_attr(const std::string& object, const std::string& name) const {
+  if (!exists(object)) return false;
+  Handle o(H5Oopen(id(), object.c_str(), H5P_DEFAULT));
+  return o.valid() && H5Aexists(o.get(), name.c_str()) > 0;
+}
+
+std::string File::attr_string(const std::string& object, const std::string& name) const {
+  Handle a = open_attr(*this, object, name);
+  Handle ftype(H5Aget_type(a.get()));
+  if (H5Tget_class(ftype.get()) != H5T_STRING || !attr_shape(a).empty())
+    throw InputError(where(object) + "attribute '" + name + "': expected a string");
+  if (H5Tis_variable_str(ftype.get()) > 0) {
+    Handle type = vlen_string_type();
+    char* p = nullptr;
+    H5Aread(a.get(), type.get(), &p);
+    std::string s = p ? p : "";
+    H5free_memory(p);
+    return s;
+  }
+  const std::size_t n = H5Tget_size(ftype.get());  // fixed-length strings (h5py's np.bytes_)
+  std::string s(n, '\0');
+  H5Aread(a.get(), ftype.get(), s.data());
+  s.resize(std::strlen(s.c_str()));
+  return s;
+}
+
+double File::attr_double(const std::string& object, const std::string& name) const {
+  Handle a = open_attr(*this, object, name);
+  Handle ftype(H5Aget_type(a.get()));
+  const auto cls = H5Tget_class(ftype.get());
+  if ((cls != H5T_FLOAT && cls != H5T_INTEGER) || !attr_shape(a).empty())
+    throw InputError(where(object) + "attribute '" + name + "': expected a number");
+  double v = 0;
+  H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v);
+  return v;
+}
+
+std::int64_t File::attr_int(const std::string& object, const std::string& name) const {
+  Handle a = open_attr(*this, object, name);
+  Handle ftype(H5Aget_type(a.get()));
+  if (H5Tget_class(ftype.get()) != H5T_INTEGER || !attr_shape(a).empty())
+    throw InputError(where(object) + "attribute '" + name + "': expected an integer");
+  std::int64_t v = 0;
+  H5Aread(a.get(), H5T_NATIVE_INT64, &v);
+  return v;
+}
+
+std::vector<double> File::attr_doubles(const std::string& object, const std::string& name) const {
+  Handle a = open_attr(*this, object, name);
+  const Shape s = attr_shape(a);
+  std::vector<double> v(s.empty() ? 1 : element_count(s));
+  if (!v.empty()) H5Aread(a.get(), H5T_NATIVE_DOUBLE, v.data());
+  return v;
+}
+
+std::vector<std::string> File::attr_strings(const std::string& object, const std::string& name) const {
+  Handle a = open_attr(*this, object, name);
+  Handle ftype(H5Aget_type(a.get()));
+  const Shape s = attr_shape(a);
+  if (H5Tget_class(ftype.get()) != H5T_STRING || s.size() != 1)
+    throw InputError(where(object) + "attribute '" + name + "': expected a list of strings");
+  Handle type = vlen_string_type();
+  std::vector<char*> ptrs(static_cast<std::size_t>(s[0]), nullptr);
+  if (!ptrs.empty()) H5Aread(a.get(), type.get(), ptrs.data());
+  std::vector<std::string> out;
+  for (char* p : ptrs) {
+    out.emplace_back(p ? p : "");
+    H5free_memory(p);
+  }
+  return out;
+}
+
+}  // namespace solidus::h5

@@ -1,0 +1,218 @@
+#include "materials/material.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace solidus::materials {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+// "name [unit]" -> {name, unit}
+std::pair<std::string, std::string> name_and_unit(const std::string& s) {
+  const auto open = s.find('[');
+  if (open == std::string::npos) return {trim(s), ""};
+  const auto close = s.find(']', open);
+  return {trim(s.substr(0, open)), trim(s.substr(open + 1, close == std::string::npos ? std::string::npos : close - open - 1))};
+}
+
+struct Column {
+  const char* name;
+  const char* unit;  // the one accepted unit (temperature: degC or K)
+  bool required;
+};
+const Column columns[] = {
+    {"T", "degC|K", true},        {"k", "W/(m*K)", true},   {"cp", "J/(kg*K)", true},
+    {"rho", "kg/m^3", true},      {"resistivity", "ohm*m", false}, {"mu", "Pa*s", false},
+};
+
+double to_kelvin(double v, const std::string& unit, const std::string& where) {
+  if (unit == "degC") return units::celsius_to_kelvin(v);
+  if (unit == "K") return v;
+  throw InputError(where + ": temperature unit '" + unit + "', expected [degC] or [K]");
+}
+
+}  // namespace
+
+Material load_material(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open material file");
+  Material m;
+  m.source = path;
+  std::map<std::string, std::pair<double, std::string>> scalars;  // value, unit
+  std::vector<std::string> header;
+  std::vector<std::string> header_units;
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    const std::string where = path.string() + ":" + std::to_string(lineno);
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    if (line.find('=') != std::string::npos) {
+      const auto eq = line.find('=');
+      const auto [key, unit] = name_and_unit(line.substr(0, eq));
+      const std::string value = trim(line.substr(eq + 1));
+      if (key == "name") {
+        m.name = value;
+        continue;
+      }
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(value, &used);
+        if (used != value.size()) throw std::invalid_argument(value);
+        scalars[key] = {v, unit};
+      } catch (const std::exception&) {
+        throw InputError(where + ": '" + key + "' = '" + value + "', expected a number");
+      }
+      continue;
+    }
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
+    if (header.empty()) {
+      for (const auto& c : cells) {
+        auto [n, u] = name_and_unit(c);
+        header.push_back(n);
+        header_units.push_back(u);
+      }
+      continue;
+    }
+    if (cells.size() != header.size())
+      throw InputError(where + ": " + std::to_string(cells.size()) + " values, expected " +
+                       std::to_string(header.size()) + " (one per column of the header)");
+    std::vector<double> row;
+    for (const auto& c : cells) {
+      try {
+        std::size_t used = 0;
+        row.push_back(std::stod(c, &used));  // "nan" marks a value not known at this temperature
+        if (used != c.size()) throw std::invalid_argument(c);
+      } catch (const std::exception&) {
+        throw InputError(where + ": '" + c + "' is not a number");
+      }
+    }
+    rows.push_back(row);
+  }
+  const std::string file = path.string();
+  if (header.empty() || rows.empty())
+    throw InputError(file + ": no property table (expected a header line 'T [degC], k [W/(m*K)], ...' and rows)");
+
+  // Columns: each known name once, with its unit.
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    const Column* known = nullptr;
+    for (const auto& c : columns)
+      if (header[i] == c.name) known = &c;
+    if (!known) throw InputError(file + ": unknown column '" + header[i] + "' (expected T, k, cp, rho, resistivity, mu)");
+    if (std::string(known->name) != "T" && header_units[i] != known->unit)
+      throw InputError(file + ": column '" + header[i] + "' has unit [" + header_units[i] + "], expected [" + known->unit + "]");
+    index[header[i]] = i;
+  }
+  for (const auto& c : columns)
+    if (c.required && !index.count(c.name))
+      throw InputError(file + ": missing column '" + c.name + " [" + c.unit + "]'");
+
+  const std::size_t ti = index["T"];
+  std::vector<double> temps;
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    if (!std::isfinite(rows[r][ti])) throw InputError(file + ": table row " + std::to_string(r + 1) + ": temperature is not a number");
+    temps.push_back(to_kelvin(rows[r][ti], header_units[ti], file + ": column 'T'"));
+    if (r > 0 && !(temps[r] > temps[r - 1]))
+      throw InputError(file + ": table row " + std::to_string(r + 1) +
+                       ": temperatures must increase strictly down the table");
+  }
+  auto column = [&](const char* name, bool positive) {
+    PiecewiseLinear out;
+    if (!index.count(name)) return out;
+    std::vector<double> t, v;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const double x = rows[r][index[name]];
+      if (std::isnan(x)) continue;
+      if (positive && !(x > 0))
+        throw InputError(file + ": table row " + std::to_string(r + 1) + ": " + name + " = " +
+                         std::to_string(x) + ", expected a positive value");
+      t.push_back(temps[r]);
+      v.push_back(x);
+    }
+    if (t.empty()) throw InputError(file + ": column '" + name + "' has no values");
+    return PiecewiseLinear(t, v);
+  };
+  m.conductivity = column("k", true);
+  m.specific_heat = column("cp", true);
+  m.density = column("rho", true);
+  m.resistivity = column("resistivity", true);
+  m.viscosity = column("mu", true);
+
+  auto scalar = [&](const char* key, const char* unit, bool required) -> std::optional<double> {
+    const auto it = scalars.find(key);
+    if (it == scalars.end()) {
+      if (required) throw InputError(file + ": missing '" + key + " [" + unit + "] = value'");
+      return std::nullopt;
+    }
+    if (std::string(unit) == "degC|K") return to_kelvin(it->second.first, it->second.second, file + ": '" + key + "'");
+    if (it->second.second != unit)
+      throw InputError(file + ": '" + key + "' has unit [" + it->second.second + "], expected [" + unit + "]");
+    return it->second.first;
+  };
+  m.solidus = *scalar("solidus", "degC|K", true);
+  m.liquidus = *scalar("liquidus", "degC|K", true);
+  m.latent_heat = *scalar("latent_heat", "J/kg", true);
+  m.cp_solid = scalar("cp_solid", "J/(kg*K)", false).value_or(0.0);
+  m.cp_liquid = scalar("cp_liquid", "J/(kg*K)", false).value_or(0.0);
+  for (const auto& [k, v] : scalars)
+    if (k != "solidus" && k != "liquidus" && k != "latent_heat" && k != "cp_solid" && k != "cp_liquid")
+      throw InputError(file + ": unknown property '" + k + "' (expected solidus, liquidus, latent_heat, cp_solid, cp_liquid)");
+  if (!(m.solidus < m.liquidus))
+    throw InputError(file + ": solidus (" + std::to_string(m.solidus) + " K) must be below liquidus (" +
+                     std::to_string(m.liquidus) + " K)");
+  if (m.latent_heat < 0) throw InputError(file + ": latent_heat must be >= 0");
+  if (m.cp_solid < 0 || m.cp_liquid < 0) throw InputError(file + ": cp_solid and cp_liquid must be > 0");
+  if (m.name.empty()) m.name = path.stem().string();
+  return m;
+}
+
+double Material::liquid_fraction(double t) const {
+  if (t <= solidus) return 0.0;
+  if (t >= liquidus) return 1.0;
+  return (t - solidus) / (liquidus - solidus);
+}
+
+double Material::electrical_conductivity(double t) const {
+  if (resistivity.empty())
+    throw InputError(source.string() + ": no 'resistivity [ohm*m]' column (needed for resistance heating)");
+  return 1.0 / resistivity(t);
+}
+
+std::unique_ptr<EnthalpyRelation> Material::enthalpy(EnthalpyModel model) const {
+  if (model == EnthalpyModel::seed) {
+    if (!(cp_solid > 0) || !(cp_liquid > 0))
+      throw InputError(source.string() + ": the seed enthalpy model needs 'cp_solid' and 'cp_liquid' [J/(kg*K)]");
+    return std::make_unique<SeedEnthalpy>(cp_solid, cp_liquid, solidus, liquidus, latent_heat);
+  }
+  return std::make_unique<TabulatedEnthalpy>(specific_heat, solidus, liquidus, latent_heat);
+}
+
+EnthalpyModel enthalpy_model_from_string(const std::string& s) {
+  if (s == "seed") return EnthalpyModel::seed;
+  if (s == "tabulated") return EnthalpyModel::tabulated;
+  throw InputError("enthalpy model '" + s + "', expected 'seed' or 'tabulated'");
+}
+
+}  // namespace solidus::materials

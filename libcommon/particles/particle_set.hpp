@@ -1,0 +1,48 @@
+#pragma once
+// A set of SPH particles as a structure of arrays (one contiguous array per quantity), the
+// layout the checkpoint stores (openPMD records) and SIMD loops want. SI units.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace solidus::particles {
+
+// What a particle is. Stored as int8 in the `kind` record.
+enum class Kind : std::int8_t {
+  fluid = 0,       // moves: continuity, momentum, energy
+  boundary = 1,    // dynamic boundary particle (Crespo et al. 2007): continuity and EOS, no momentum
+  fe_coupled = 2,  // fixed to an FE node (node_id), the seed's FE–SPH coupling
+};
+
+struct ParticleSet {
+  std::vector<double> x, y, z;        // position, m
+  std::vector<double> vx, vy, vz;     // velocity, m/s
+  std::vector<double> mass;           // kg
+  std::vector<double> density;        // kg/m^3
+  std::vector<double> enthalpy;       // specific enthalpy, J/kg
+  std::vector<double> temperature;    // K
+  std::vector<double> smoothing_length;  // h, m
+  std::vector<std::int8_t> kind;      // Kind
+  std::vector<std::int64_t> node_id;  // FE node for fe_coupled particles, -1 otherwise
+  std::vector<std::uint64_t> id;      // stable identity, survives reordering
+
+  // Further per-particle scalars a stage adds (e.g. "pressure" [Pa], "solid_fraction" [1]),
+  // each with the same length as x. The unit string goes into the file.
+  struct Extra {
+    std::string unit;
+    std::vector<double> values;
+  };
+  std::map<std::string, Extra> extra;
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n);   // every array, node_id filled with -1, kind with fluid
+  void reserve(std::size_t n);
+  // Appends one particle (extras get 0).
+  void push_back(double px, double py, double pz, double m, double rho, double h,
+                 Kind k = Kind::fluid, std::int64_t node = -1);
+  // Throws InputError naming `what` if array lengths differ.
+  void validate(const std::string& what) const;
+};
+
+}  // namespace solidus::particles

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package Solidus needs, with apt-get.
+# Idempotent: when everything is already installed it only runs dpkg-query (well under a second).
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config
+  libeigen3-dev          # dense/sparse linear algebra
+  libsuitesparse-dev     # CHOLMOD sparse Cholesky for the FEM
+  libhdf5-dev hdf5-tools # checkpoints; h5diff/h5dump for tests
+  libcli11-dev           # command-line parsing
+  libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libtbb-dev libblosc-dev  # porosity grids (vdb_print)
+  libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
+  libssl-dev             # SHA-256 of input checkpoints (OpenSSL's EVP)
+  python3-h5py python3-numpy python3-matplotlib  # docs: reading checkpoints without our code, charts
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,15 @@
+# One folder per subject. Each registers its tests with gtest_discover_tests (label = subject)
+# and may build Google Benchmark programs, which ctest does not run.
+include(GoogleTest)
+# Header-only helpers for every test folder: #include "test_support.hpp" (TempDir, run_command).
+add_library(solidus_test_support INTERFACE)
+target_include_directories(solidus_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+if(SOLIDUS_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+file(GLOB _subjects LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(_s IN LISTS _subjects)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_s}/CMakeLists.txt)
+    add_subdirectory(${_s})
+  endif()
+endforeach()
