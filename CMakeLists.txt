@@ -13,6 +13,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(SOLIDUS_BUILD_TESTS "Build the unit and verification tests" ON)
 option(SOLIDUS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Folders (under libcommon/, tools/, tests/) to leave out of the build, e.g.
+# -DSOLIDUS_SKIP="sph;solidus-sph" while one of them is being rewritten.
+set(SOLIDUS_SKIP "" CACHE STRING "Folder names to leave out of the build")
 option(SOLIDUS_WITH_OPENVDB "Build the porosity tool (needs OpenVDB)" ON)
 
 # ---- dependencies (all Debian 12 packages, see pipelines/setup-debian.sh) ----

@@ -27,7 +27,7 @@ target_compile_definitions(solidus_common PRIVATE
 # Subject libraries: each folder that has a CMakeLists.txt.
 file(GLOB _subjects LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(_s IN LISTS _subjects)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_s}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_s}/CMakeLists.txt AND NOT "${_s}" IN_LIST SOLIDUS_SKIP)
     add_subdirectory(${_s})
   endif()
 endforeach()
