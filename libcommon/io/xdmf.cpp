@@ -80,7 +80,7 @@ void particle_grid(std::ostringstream& o, const h5::File& f, const std::string& 
   o << "        </Geometry>\n";
   // Velocity as one vector, joined from its components.
   o << "        <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n"
-    << "          <DataItem ItemType=\"Function\" Function=\"JOIN($0, $1, $2)\" Dimensions=\"" << n
+    << "          <DataItem ItemType=\"Function\" Function=\"JOIN($0,$1,$2)\" Dimensions=\"" << n
     << " 3\">\n";
   for (const char* c : {"x", "y", "z"}) data_item(o, f, h5name, base + "/velocity/" + c, "            ");
   o << "          </DataItem>\n        </Attribute>\n";
