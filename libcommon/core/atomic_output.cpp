@@ -16,9 +16,15 @@ namespace {
 // A unique name beside the target: same directory, so rename() cannot cross file systems.
 fs::path temporary_beside(const fs::path& target) {
   std::random_device rd;
-  const auto tag = std::to_string(::getpid()) + "-" + std::to_string(rd() % 1000000u);
-  fs::path dir = target.parent_path();
-  return dir / ("." + target.filename().string() + "." + tag + ".tmp");
+  // Built piecewise: GCC 12 warns falsely (-Wrestrict) on "." + std::string.
+  std::string name(".");
+  name += target.filename().string();
+  name += '.';
+  name += std::to_string(::getpid());
+  name += '-';
+  name += std::to_string(rd() % 1000000u);
+  name += ".tmp";
+  return target.parent_path() / name;
 }
 
 void fsync_path(const fs::path& p) {

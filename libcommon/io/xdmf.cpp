@@ -30,7 +30,10 @@ TypeInfo type_of(const h5::File& f, const std::string& path) {
 
 std::string dims_of(const h5::File& f, const std::string& path) {
   std::string s;
-  for (auto d : f.shape_of(path)) s += (s.empty() ? "" : " ") + std::to_string(d);
+  for (auto d : f.shape_of(path)) {
+    if (!s.empty()) s += ' ';
+    s += std::to_string(d);
+  }
   return s;
 }
 

@@ -54,4 +54,13 @@ double tet_volume(const TetMesh& mesh, std::size_t t) {
   return a.dot(b.cross(c)) / 6.0;
 }
 
+std::vector<double> lumped_nodal_volume(const TetMesh& mesh) {
+  std::vector<double> v(mesh.nodes.size(), 0.0);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const double quarter = 0.25 * tet_volume(mesh, t);
+    for (Index n : mesh.tets[t]) v[static_cast<std::size_t>(n)] += quarter;
+  }
+  return v;
+}
+
 }  // namespace solidus::mesh

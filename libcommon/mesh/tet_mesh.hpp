@@ -38,4 +38,8 @@ struct TetMesh {
 // Signed volume of tetrahedron t (positive when positively oriented), m^3.
 double tet_volume(const TetMesh& mesh, std::size_t t);
 
+// Lumped (row-sum) nodal volumes: each node gets a quarter of the volume of every tetrahedron
+// it belongs to, m^3. The FE energy sums and the seeding of FE-coupled particles both use it.
+std::vector<double> lumped_nodal_volume(const TetMesh& mesh);
+
 }  // namespace solidus::mesh

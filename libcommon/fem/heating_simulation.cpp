@@ -1,0 +1,266 @@
+#include "fem/heating_simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+
+namespace solidus::fem {
+
+ControlOutput control_output_from_string(const std::string& s) {
+  if (s == "power") return ControlOutput::power;
+  if (s == "voltage") return ControlOutput::voltage;
+  if (s == "current") return ControlOutput::current;
+  throw InputError("--control-output: '" + s + "' is not one of power, voltage, current");
+}
+
+std::string to_string(ControlOutput c) {
+  switch (c) {
+    case ControlOutput::power: return "power";
+    case ControlOutput::voltage: return "voltage";
+    case ControlOutput::current: return "current";
+  }
+  return "?";
+}
+
+namespace {
+PidGains with_limit(PidGains g, const HeatingSettings& s) {
+  // The controller's own clamp; the voltage and current limits are applied afterwards.
+  switch (s.control_output) {
+    case ControlOutput::power: g.output_max = s.max_voltage * s.max_current; break;
+    case ControlOutput::voltage: g.output_max = s.max_voltage; break;
+    case ControlOutput::current: g.output_max = s.max_current; break;
+  }
+  return g;
+}
+}  // namespace
+
+HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials::Material& material,
+                                     const materials::EnthalpyRelation& enthalpy, HeatingSettings settings)
+    : mesh_(mesh),
+      material_(material),
+      s_(std::move(settings)),
+      geometry_(TetGeometry::of(mesh)),
+      enthalpy_(material, enthalpy),
+      losses_(mesh, s_.losses),
+      conduction_(mesh, geometry_, material, enthalpy_, losses_, s_.nonlinear),
+      potential_(mesh, geometry_, s_.electrode_high, s_.electrode_low),
+      pid_(with_limit(s_.gains, s_)) {
+  if (material_.resistivity.empty())
+    throw InputError(material_.source.string() + ": the material has no resistivity column (needed for Joule heating)");
+  if (!(s_.dt > 0) || !(s_.dt_min > 0) || s_.dt_min > s_.dt) throw InputError("--dt and --dt-min must satisfy 0 < dt-min <= dt");
+  if (s_.fixed_voltage > 0) {
+    if (!(s_.end_time > 0)) throw InputError("--end-time must be positive with --fixed-voltage");
+  } else {
+    programme_ = HeatingProgramme::parse(s_.programme, s_.initial_temperature);
+  }
+  control_probe_ = locate_probe(mesh, "control", s_.control_point, s_.probe_tolerance);
+  for (const auto& [name, x] : s_.probes) probes_.push_back(locate_probe(mesh, name, x, s_.probe_tolerance));
+
+  t_.assign(mesh.node_count(), s_.initial_temperature);
+  enthalpy0_ = conduction_.enthalpy(t_);
+  for (std::size_t l = 0; l < losses_.size(); ++l) {
+    const auto& tag = losses_.loss(l).tag;
+    auto it = std::find(loss_tags_.begin(), loss_tags_.end(), tag);
+    if (it == loss_tags_.end()) {
+      loss_tags_.push_back(tag);
+      it = loss_tags_.end() - 1;
+    }
+    loss_tag_of_.push_back(static_cast<std::size_t>(it - loss_tags_.begin()));
+  }
+  loss_total_.assign(loss_tags_.size(), 0.0);
+  last_power_density_.assign(mesh.tet_count(), 0.0);
+  last_potential_.assign(mesh.node_count(), 0.0);
+
+  probes_series_.add_column("time", "s");
+  probes_series_.add_column("control", "K");
+  for (const auto& p : probes_) probes_series_.add_column(p.name, "K");
+  energy_series_.add_column("time", "s");
+  energy_series_.add_column("joule_energy", "J");
+  energy_series_.add_column("enthalpy_change", "J");
+  for (const auto& tag : loss_tags_) energy_series_.add_column("loss_" + tag, "J");
+  energy_series_.add_column("balance_error", "J");
+  energy_series_.add_column("power", "W");
+  energy_series_.add_column("voltage", "V");
+  energy_series_.add_column("current", "A");
+  control_series_.add_column("time", "s");
+  control_series_.add_column("setpoint", "K");
+  control_series_.add_column("control_temperature", "K");
+  control_series_.add_column("error", "K");
+  control_series_.add_column("dt", "s");
+  control_series_.add_column("iterations", "1");
+}
+
+long HeatingSimulation::factorizations() const { return conduction_.factorizations() + potential_.factorizations(); }
+long HeatingSimulation::cg_iterations() const { return conduction_.cg_iterations() + potential_.cg_iterations(); }
+
+io::Snapshot HeatingSimulation::snapshot() const {
+  io::Snapshot s;
+  s.step = step_;
+  s.time = time_;
+  s.dt = dt_;
+  s.nodal["temperature"] = io::Field{"K", t_, 1};
+  std::vector<double> fl(t_.size());
+  for (std::size_t i = 0; i < t_.size(); ++i) fl[i] = material_.liquid_fraction(t_[i]);
+  s.nodal["liquid_fraction"] = io::Field{"1", std::move(fl), 1};
+  s.nodal["electric_potential"] = io::Field{"V", last_potential_, 1};
+  s.element["joule_power_density"] = io::Field{"W/m^3", last_power_density_, 1};
+  return s;
+}
+
+void HeatingSimulation::record(const HeatingRow& row, const StepReport& rep) {
+  std::vector<double> pr{row.time, row.control_temperature};
+  for (const auto& p : probes_) pr.push_back(p.read(mesh_, t_));
+  probes_series_.add_row(pr);
+  joule_ += rep.source;
+  fixed_out_ += rep.fixed_outflow;
+  for (std::size_t l = 0; l < rep.loss.size(); ++l) loss_total_[loss_tag_of_[l]] += rep.loss[l];
+  const double dh = conduction_.enthalpy(t_) - enthalpy0_;
+  double losses = fixed_out_;
+  for (double l : loss_total_) losses += l;
+  std::vector<double> er{row.time, joule_, dh};
+  er.insert(er.end(), loss_total_.begin(), loss_total_.end());
+  er.push_back(joule_ - dh - losses);
+  er.push_back(row.power);
+  er.push_back(row.voltage);
+  er.push_back(row.current);
+  energy_series_.add_row(er);
+  control_series_.add_row({row.time, row.setpoint, row.control_temperature, row.error, row.dt,
+                           static_cast<double>(row.iterations)});
+}
+
+void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_snapshot, Progress* progress) {
+  const double end = programme_ ? programme_->end_time() : s_.end_time;
+  double next_snapshot = time_ + s_.snapshot_interval;
+  if (on_snapshot && step_ == 0) on_snapshot(snapshot());
+  if (step_ == 0) {
+    HeatingRow row;
+    row.control_temperature = control_probe_.read(mesh_, t_);
+    row.setpoint = programme_ ? programme_->setpoint(0.0) : std::numeric_limits<double>::quiet_NaN();
+    row.error = row.setpoint - row.control_temperature;
+    record(row, StepReport{true, 0, 0.0, 0.0, 0.0, std::vector<double>(losses_.size(), 0.0), 0.0, 0.0});
+  }
+  double dt_nominal = s_.dt;
+  const double eps = 1e-9 * std::max(1.0, end);
+  std::vector<double> t_new;
+  while (time_ < end - eps) {
+    // Land on segment boundaries and the end; avoid a sliver step just before one.
+    const double boundary = programme_ ? programme_->next_boundary(time_) : end;
+    double dt = std::min(dt_nominal, boundary - time_);
+    if (boundary - time_ - dt < 0.25 * dt && boundary - time_ > dt) dt = 0.5 * (boundary - time_);
+
+    // 1. Potential for 1 V with sigma at T^n.
+    std::vector<double> sigma(mesh_.tet_count());
+    for (std::size_t e = 0; e < mesh_.tet_count(); ++e)
+      sigma[e] = material_.electrical_conductivity(tet_mean(mesh_, t_, e));
+    const PotentialSolution pot = potential_.solve(sigma);
+    const double g = pot.conductance;
+    const double measured = control_probe_.read(mesh_, t_);
+
+    StepReport rep;
+    HeatingRow row;
+    const PidController saved = pid_;
+    for (;;) {
+      // 2. Controller.
+      double voltage = 0.0;
+      row.setpoint = std::numeric_limits<double>::quiet_NaN();
+      if (!programme_) {
+        voltage = s_.fixed_voltage;
+      } else if (programme_->power_on(time_)) {
+        // The error now (setpoint and thermocouple at t_n); the row records the setpoint at
+        // t_{n+1} against the thermocouple then.
+        row.setpoint = programme_->setpoint(time_ + dt);
+        const double u = pid_.update(programme_->setpoint(time_) - measured, measured, dt);
+        switch (s_.control_output) {
+          case ControlOutput::power: voltage = std::sqrt(u / g); break;
+          case ControlOutput::voltage: voltage = u; break;
+          case ControlOutput::current: voltage = u / g; break;
+        }
+      }
+      voltage = std::min({voltage, s_.max_voltage, s_.max_current / g});
+      row.voltage = voltage;
+      row.current = voltage * g;
+      row.power = voltage * voltage * g;
+      std::vector<double> source(mesh_.node_count(), 0.0);
+      for (std::size_t e = 0; e < mesh_.tet_count(); ++e) {
+        const double q = 0.25 * voltage * voltage * pot.power_density[e] * geometry_.volume[e];
+        for (auto n : mesh_.tets[e]) source[n] += q;
+      }
+      // 3. Heat conduction.
+      t_new = t_;
+      rep = conduction_.step(t_, t_new, source, dt);
+      newton_iterations_ += rep.iterations;
+      if (rep.converged) break;
+      if (dt * 0.5 < s_.dt_min)
+        throw RunError("heat conduction did not converge at t = " + std::to_string(time_) + " s even with dt = " +
+                       std::to_string(dt) + " s (last update " + std::to_string(rep.last_update_K) + " K)");
+      dt *= 0.5;
+      dt_nominal = dt;
+      pid_ = saved;
+    }
+    t_.swap(t_new);
+    time_ += dt;
+    dt_ = dt;
+    ++step_;
+    for (std::size_t e = 0; e < mesh_.tet_count(); ++e)
+      last_power_density_[e] = row.voltage * row.voltage * pot.power_density[e];
+    for (std::size_t i = 0; i < mesh_.node_count(); ++i) last_potential_[i] = row.voltage * pot.potential[i];
+    row.step = step_;
+    row.time = time_;
+    row.dt = dt;
+    row.iterations = rep.iterations;
+    row.control_temperature = control_probe_.read(mesh_, t_);
+    row.error = row.setpoint - row.control_temperature;
+    record(row, rep);
+    dt_nominal = std::min(s_.dt, dt_nominal * 1.5);  // recover after a cut
+
+    if (progress) {
+      char line[256];
+      std::snprintf(line, sizeof line, "t = %.2f / %.2f s, step %lld, dt %.3g s, control %.1f degC, error %+.2f K, P %.0f W",
+                    time_, end, static_cast<long long>(step_), dt, units::kelvin_to_celsius(row.control_temperature),
+                    row.error, row.power);
+      progress->report(line, time_ >= end - eps);
+    }
+    if (on_snapshot && (time_ >= next_snapshot - eps || time_ >= end - eps)) {
+      on_snapshot(snapshot());
+      while (next_snapshot <= time_ + eps) next_snapshot += s_.snapshot_interval;
+    }
+  }
+}
+
+io::SolverState HeatingSimulation::state() const {
+  io::SolverState st;
+  st.reals["temperature"] = t_;
+  st.reals["time"] = {time_};
+  st.reals["dt"] = {dt_};
+  st.reals["pid"] = {pid_.integral(), pid_.last_measurement(), pid_.primed() ? 1.0 : 0.0};
+  st.reals["energy"] = {enthalpy0_, joule_, fixed_out_};
+  st.reals["loss_totals"] = loss_total_;
+  st.integers["step"] = {step_};
+  st.text["loss_tags"] = [&] {
+    std::string s;
+    for (const auto& t : loss_tags_) s += (s.empty() ? "" : ",") + t;
+    return s;
+  }();
+  return st;
+}
+
+double HeatingSimulation::max_tracking_error(double settle) const {
+  if (!programme_) return std::numeric_limits<double>::quiet_NaN();
+  const auto& time = control_series_.column("time");
+  const auto& err = control_series_.column("error");
+  double worst = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = 0; i < time.size(); ++i) {
+    if (!std::isfinite(err[i]) || time[i] <= 0.0) continue;
+    // The row at time t closes the step (t - dt, t]: it belongs to the segment active just before t.
+    const auto& seg = programme_->segments()[programme_->segment_at(time[i] - 1e-9)];
+    if (time[i] - seg.start < settle) continue;
+    if (!(std::abs(err[i]) <= worst)) worst = std::abs(err[i]);
+  }
+  return worst;
+}
+
+}  // namespace solidus::fem

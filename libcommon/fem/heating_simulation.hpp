@@ -1,0 +1,122 @@
+#pragma once
+// The resistance-heating simulation in memory: electric potential -> Joule source -> enthalpy
+// heat conduction, one implicit step at a time, with the PID controller driving the control
+// thermocouple along the programme, virtual thermocouples, the energy balance and snapshots.
+// The solidus-heat stage (heating_stage.hpp) wraps it with files; tests drive it directly.
+//
+// Each step n -> n+1 (operator split, sources lagged by one step):
+//   1. sigma_e = 1/resistivity(T^n at the element mean), solve the potential for 1 V;
+//   2. the controller sets the power for the step from the error between the setpoint and
+//      the thermocouple at t_n (power, voltage or current as its output); the voltage and
+//      current limits saturate it;
+//   3. one enthalpy heat-conduction step with that Joule source; a step whose nonlinear
+//      iteration does not converge is retried with half the time step (controller restored).
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/progress.hpp"
+#include "fem/boundary_losses.hpp"
+#include "fem/electric_potential.hpp"
+#include "fem/heat_conduction.hpp"
+#include "fem/heating_programme.hpp"
+#include "fem/pid_controller.hpp"
+#include "fem/probes.hpp"
+#include "fem/tet_geometry.hpp"
+#include "fem/volumetric_enthalpy.hpp"
+#include "io/checkpoint.hpp"
+#include "materials/material.hpp"
+#include "mesh/tet_mesh.hpp"
+
+namespace solidus::fem {
+
+enum class ControlOutput { power, voltage, current };
+ControlOutput control_output_from_string(const std::string& s);  // InputError
+std::string to_string(ControlOutput c);
+
+struct HeatingSettings {
+  double initial_temperature = 293.15;  // K, uniform
+  std::string programme;                // see heating_programme.hpp; empty with fixed_voltage
+  double fixed_voltage = 0.0;           // V; > 0: open loop at this voltage, no controller
+  double end_time = 0.0;                // s; used with fixed_voltage (else the programme's end)
+  double dt = 0.2;                      // s, nominal step
+  double dt_min = 1e-3;                 // s, smallest step before giving up
+  NonlinearSettings nonlinear;
+  std::vector<SurfaceLoss> losses;
+  std::string electrode_high = "grip_high", electrode_low = "grip_low";
+  ControlOutput control_output = ControlOutput::power;
+  PidGains gains{80.0, 100.0, 0.0, 0.0};  // output_max is derived from the limits below
+  double max_voltage = 10.0;             // V
+  double max_current = 20000.0;          // A
+  Eigen::Vector3d control_point{0.005, 0.0, 0.0625};  // m
+  std::vector<std::pair<std::string, Eigen::Vector3d>> probes;
+  double snapshot_interval = 10.0;  // s; the first and last states are always kept
+  double probe_tolerance = 2e-4;    // m: how far outside the faceted mesh a probe may lie
+};
+
+// What a step reports to the caller (progress, series rows).
+struct HeatingRow {
+  std::int64_t step = 0;
+  double time = 0.0, dt = 0.0;
+  double setpoint = 0.0, control_temperature = 0.0, error = 0.0;
+  double power = 0.0, voltage = 0.0, current = 0.0;
+  int iterations = 0;
+};
+
+class HeatingSimulation {
+ public:
+  HeatingSimulation(const mesh::TetMesh& mesh, const materials::Material& material,
+                    const materials::EnthalpyRelation& enthalpy, HeatingSettings settings);
+
+  // Runs to the end; on_snapshot is called with each kept state (first, every interval, last).
+  void run(const std::function<void(const io::Snapshot&)>& on_snapshot, Progress* progress = nullptr);
+
+  const std::vector<double>& temperature() const { return t_; }
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_; }
+  const io::Series& probe_series() const { return probes_series_; }
+  const io::Series& energy_series() const { return energy_series_; }
+  const io::Series& control_series() const { return control_series_; }
+  const std::vector<Probe>& probes() const { return probes_; }
+  const Probe& control_probe() const { return control_probe_; }
+  io::SolverState state() const;
+  long factorizations() const;
+  long cg_iterations() const;
+  long newton_iterations() const { return newton_iterations_; }
+  // Largest |error| of the control thermocouple after the first `settle` seconds of each
+  // powered segment (K); NaN if there was no controlled segment.
+  double max_tracking_error(double settle) const;
+
+ private:
+  io::Snapshot snapshot() const;
+  void record(const HeatingRow& row, const StepReport& rep);
+
+  const mesh::TetMesh& mesh_;
+  const materials::Material& material_;
+  HeatingSettings s_;
+  TetGeometry geometry_;
+  VolumetricEnthalpy enthalpy_;
+  BoundaryLosses losses_;
+  HeatConduction conduction_;
+  ElectricPotential potential_;
+  std::optional<HeatingProgramme> programme_;
+  PidController pid_;
+  std::vector<Probe> probes_;
+  Probe control_probe_;
+
+  std::vector<double> t_;
+  double time_ = 0.0, dt_ = 0.0;
+  std::int64_t step_ = 0;
+  long newton_iterations_ = 0;
+  double enthalpy0_ = 0.0, joule_ = 0.0, fixed_out_ = 0.0;
+  std::vector<double> loss_total_;
+  std::vector<std::string> loss_tags_;          // distinct tags, in order of first loss
+  std::vector<std::size_t> loss_tag_of_;        // per loss entry: index into loss_tags_
+  std::vector<double> last_power_density_;      // W/m^3 per tet, of the last step
+  std::vector<double> last_potential_;          // V, nodal
+  io::Series probes_series_, energy_series_, control_series_;
+};
+
+}  // namespace solidus::fem

@@ -1,0 +1,77 @@
+#include "meshing/mesh_stage.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "io/checkpoint.hpp"
+
+namespace solidus::meshing {
+
+namespace {
+Eigen::Vector3d parse_corner(const std::string& text, const std::string& option) {
+  std::string s = text;
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::istringstream in(s);
+  Eigen::Vector3d x;
+  std::string extra;
+  if (!(in >> x[0] >> x[1] >> x[2]) || (in >> extra))
+    throw InputError(option + ": '" + text + "' is not a point x,y,z in metres");
+  return x;
+}
+}  // namespace
+
+mesh::TetMesh build_mesh(const MeshStageOptions& o) {
+  if (o.shape == "cylinder") {
+    CylinderSpec spec;
+    spec.diameter = o.diameter;
+    spec.length = o.length;
+    spec.element_size = o.element_size;
+    if (o.grip_low_length > 0) spec.grips.push_back({"grip_low", o.grip_low_start, o.grip_low_length});
+    if (o.grip_high_length > 0) spec.grips.push_back({"grip_high", o.grip_high_start, o.grip_high_length});
+    if (spec.grips.size() == 2 && o.grip_low_start + o.grip_low_length >= o.grip_high_start)
+      throw InputError("--grip-high-start: the grip contacts overlap (low grip ends at " +
+                       std::to_string(o.grip_low_start + o.grip_low_length) + " m)");
+    return make_cylinder(spec);
+  }
+  if (o.shape == "box") {
+    BoxSpec spec;
+    spec.lower = parse_corner(o.box_lower, "--box-lower");
+    spec.upper = parse_corner(o.box_upper, "--box-upper");
+    spec.element_size = o.element_size;
+    return make_box(spec);
+  }
+  if (o.shape == "gmsh") {
+    if (o.gmsh.empty()) throw InputError("--gmsh: a Gmsh MSH 4.1 file is needed with --shape gmsh");
+    return read_gmsh(o.gmsh);
+  }
+  throw InputError("--shape: '" + o.shape + "' is not cylinder, box or gmsh");
+}
+
+void print_quality(std::ostream& out, const Quality& q) {
+  out << "nodes " << q.nodes << ", tetrahedra " << q.tets << ", boundary faces " << q.boundary_faces
+      << ", volume " << q.volume << " m^3, smallest dihedral angle " << q.min_dihedral_deg
+      << " deg, worst aspect ratio " << q.max_aspect_ratio << "\n";
+}
+
+void run_mesh_stage(const MeshStageOptions& o, const cli::ToolContext& ctx) {
+  const mesh::TetMesh m = build_mesh(o);
+  m.validate("generated mesh");
+  const Quality q = assess(m);
+  print_quality(std::cout, q);
+  io::Header header;
+  header.stage = io::Stage::mesh;
+  header.tool = ctx.tool;
+  header.config = ctx.config;
+  if (o.shape == "gmsh") header.inputs = {};  // not a checkpoint; its path is in the config
+  io::CheckpointWriter out(o.output, header);
+  out.write_mesh(m);
+  auto& f = out.file();
+  f.set_attr("/mesh", "quality_min_dihedral_deg", q.min_dihedral_deg);
+  f.set_attr("/mesh", "quality_max_aspect_ratio", q.max_aspect_ratio);
+  f.set_attr("/mesh", "volume_m3", q.volume);
+  out.commit();
+}
+
+}  // namespace solidus::meshing

@@ -1,0 +1,63 @@
+# The Gleeble 3800 remelting of C45 (the seed's second scene), stage by stage.
+#
+#   make -f pipelines/gleeble-c45.mk            # everything that is missing or out of date
+#   make -f pipelines/gleeble-c45.mk heat       # up to the heating stage
+#   make -f pipelines/gleeble-c45.mk restart-from-heat
+#
+# Each stage's output is a real file target whose prerequisites are the previous stage's
+# output, the tool binary and the stage's own parameters (cases/gleeble-c45/<stage>.ini), so
+# editing one stage's parameters re-runs that stage and what follows, nothing before it.
+# Today the chain is mesh -> heat -> seed; SPH solidification and pore extraction of this scene
+# join it with the hybrid FE-SPH stage (see docs/).
+SHELL := bash
+.SHELLFLAGS := -eu -o pipefail -c
+MAKEFLAGS += --no-builtin-rules --no-builtin-variables
+.SUFFIXES:
+.DELETE_ON_ERROR:
+.SECONDARY:
+
+TOP  := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
+BIN  := $(TOP)/build/tools
+CASE := $(TOP)/cases/gleeble-c45
+OUT  ?= $(TOP)/runs/gleeble-c45
+MATERIAL := $(TOP)/cases/materials/c45.csv
+
+MESH := $(BIN)/solidus-mesh/solidus-mesh
+HEAT := $(BIN)/solidus-heat/solidus-heat
+SEED := $(BIN)/solidus-seed/solidus-seed
+INFO := $(BIN)/solidus-info/solidus-info
+
+.PHONY: all mesh heat seed summary clean restart-from-mesh restart-from-heat restart-from-seed
+all: summary
+
+mesh: $(OUT)/mesh.h5
+heat: $(OUT)/heat.h5
+seed: $(OUT)/seed.h5
+
+$(OUT):
+	mkdir -p $@
+
+$(OUT)/mesh.h5: $(CASE)/mesh.ini $(MESH) | $(OUT)
+	$(MESH) --config $(CASE)/mesh.ini --output $@
+
+$(OUT)/heat.h5: $(OUT)/mesh.h5 $(CASE)/heat.ini $(MATERIAL) $(HEAT)
+	$(HEAT) --config $(CASE)/heat.ini --material $(MATERIAL) --input $< --output $@
+
+$(OUT)/seed.h5: $(OUT)/heat.h5 $(CASE)/seed.ini $(MATERIAL) $(SEED)
+	$(SEED) --config $(CASE)/seed.ini --material $(MATERIAL) --input $< --output $@
+
+$(OUT)/summary.txt: $(OUT)/seed.h5 $(INFO)
+	$(INFO) $(OUT)/mesh.h5 $(OUT)/heat.h5 $(OUT)/seed.h5 > $@.tmp && mv $@.tmp $@
+
+summary: $(OUT)/summary.txt
+	@cat $<
+
+restart-from-mesh:
+	rm -f $(OUT)/mesh.h5* && $(MAKE) -f $(lastword $(MAKEFILE_LIST)) all
+restart-from-heat:
+	rm -f $(OUT)/heat.h5* && $(MAKE) -f $(lastword $(MAKEFILE_LIST)) all
+restart-from-seed:
+	rm -f $(OUT)/seed.h5* && $(MAKE) -f $(lastword $(MAKEFILE_LIST)) all
+
+clean:
+	rm -rf $(OUT)

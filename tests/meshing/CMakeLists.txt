@@ -1,0 +1,5 @@
+add_executable(test_meshing test_generators.cpp test_gmsh.cpp test_mesh_stage.cpp)
+target_link_libraries(test_meshing PRIVATE solidus_meshing solidus_test_support GTest::gtest_main)
+target_compile_definitions(test_meshing PRIVATE SOLIDUS_MESH_EXE="$<TARGET_FILE:solidus-mesh>")
+add_dependencies(test_meshing solidus-mesh)
+gtest_discover_tests(test_meshing PROPERTIES LABELS meshing)

@@ -1,0 +1,175 @@
+#include "solidification_history.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "porosity.hpp"
+#include "sph/kernels.hpp"
+
+namespace solidus::pores {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+// A uniform cell list over one snapshot (cell size = the largest support), particles sorted
+// by cell so each cell is a contiguous range.
+struct CellList {
+  double cell = 0.0;
+  Eigen::Vector3d lo;
+  std::array<std::int64_t, 3> dims{};
+  std::vector<std::size_t> order, start;  // start has cells + 1 entries
+
+  explicit CellList(const particles::ParticleSet& p) {
+    double hmax = 0.0;
+    for (double h : p.smoothing_length) hmax = std::max(hmax, h);
+    cell = 2.0 * hmax;
+    lo = Eigen::Vector3d(p.x[0], p.y[0], p.z[0]);
+    Eigen::Vector3d hi = lo;
+    for (std::size_t j = 0; j < p.size(); ++j) {
+      const Eigen::Vector3d x(p.x[j], p.y[j], p.z[j]);
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    for (int d = 0; d < 3; ++d) dims[d] = std::int64_t((hi[d] - lo[d]) / cell) + 1;
+    std::vector<std::size_t> key(p.size());
+    for (std::size_t j = 0; j < p.size(); ++j) key[j] = cell_of(p.x[j], p.y[j], p.z[j]);
+    order.resize(p.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+    start.assign(std::size_t(dims[0] * dims[1] * dims[2]) + 1, 0);
+    for (std::size_t j = 0; j < p.size(); ++j) ++start[key[j] + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+  }
+  std::int64_t axis(double v, int d) const {
+    return std::clamp<std::int64_t>(std::int64_t((v - lo[d]) / cell), 0, dims[d] - 1);
+  }
+  std::size_t cell_of(double x, double y, double z) const {
+    return std::size_t((axis(z, 2) * dims[1] + axis(y, 1)) * dims[0] + axis(x, 0));
+  }
+};
+
+}  // namespace
+
+std::vector<double> temperature_gradient_norm(const particles::ParticleSet& p,
+                                              const std::vector<std::size_t>& which) {
+  std::vector<double> g(which.size(), nan);
+  if (p.size() == 0) return g;
+  const CellList cells(p);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t w = 0; w < which.size(); ++w) {
+    const std::size_t i = which[w];
+    const sph::WendlandC2<3> kernel(p.smoothing_length[i]);
+    const double r2max = double(kernel.support()) * double(kernel.support());
+    const Eigen::Vector3d xi(p.x[i], p.y[i], p.z[i]);
+    Eigen::Matrix3d l = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    const std::int64_t ci[3] = {cells.axis(xi.x(), 0), cells.axis(xi.y(), 1), cells.axis(xi.z(), 2)};
+    for (std::int64_t cz = std::max<std::int64_t>(0, ci[2] - 1); cz <= std::min(cells.dims[2] - 1, ci[2] + 1); ++cz)
+      for (std::int64_t cy = std::max<std::int64_t>(0, ci[1] - 1); cy <= std::min(cells.dims[1] - 1, ci[1] + 1); ++cy)
+        for (std::int64_t cx = std::max<std::int64_t>(0, ci[0] - 1); cx <= std::min(cells.dims[0] - 1, ci[0] + 1); ++cx) {
+          const std::size_t c = std::size_t((cz * cells.dims[1] + cy) * cells.dims[0] + cx);
+          for (std::size_t q = cells.start[c]; q < cells.start[c + 1]; ++q) {
+            const std::size_t j = cells.order[q];
+            if (j == i) continue;
+            const Eigen::Vector3d xji = Eigen::Vector3d(p.x[j], p.y[j], p.z[j]) - xi;
+            const double r2 = xji.squaredNorm();
+            if (r2 >= r2max) continue;
+            // grad_i W_ij = F(r) (x_i - x_j)
+            const Eigen::Vector3d grad = -double(kernel.gradient_factor(float(std::sqrt(r2)))) * xji;
+            const double v = p.mass[j] / p.density[j];
+            s += v * (p.temperature[j] - p.temperature[i]) * grad;
+            l += v * xji * grad.transpose();
+          }
+        }
+    // Renormalisation: L = sum V_j (x_j - x_i) (grad_i W_ij)^T is the identity for a full
+    // kernel; its inverse makes the gradient exact for linear fields at free surfaces too.
+    Eigen::FullPivLU<Eigen::Matrix3d> lu(l.transpose());
+    g[w] = lu.isInvertible() ? lu.solve(s).norm() : s.norm();
+  }
+  return g;
+}
+
+SolidusTracker::SolidusTracker(const particles::ParticleSet& tracked, double solidus) : solidus_(solidus) {
+  for (std::size_t k = 0; k < tracked.size(); ++k) slot_.emplace(tracked.id[k], k);
+  out_.time.assign(tracked.size(), nan);
+  out_.gradient.assign(tracked.size(), nan);
+  out_.cooling_rate.assign(tracked.size(), nan);
+  out_.niyama.assign(tracked.size(), nan);
+}
+
+void SolidusTracker::add(double time, const particles::ParticleSet& now) {
+  if (have_previous_ && time > previous_time_) {
+    std::unordered_map<std::uint64_t, std::size_t> before;
+    before.reserve(previous_.size());
+    for (std::size_t j = 0; j < previous_.size(); ++j) before.emplace(previous_.id[j], j);
+    // Tracked particles that went from at or above the solidus to below it in this interval
+    // (the first such crossing counts).
+    std::vector<std::size_t> in_now, in_before, slots;
+    for (std::size_t j = 0; j < now.size(); ++j) {
+      const auto s = slot_.find(now.id[j]);
+      if (s == slot_.end() || !std::isnan(out_.time[s->second])) continue;
+      const auto b = before.find(now.id[j]);
+      if (b == before.end()) continue;
+      if (previous_.temperature[b->second] >= solidus_ && now.temperature[j] < solidus_) {
+        in_now.push_back(j);
+        in_before.push_back(b->second);
+        slots.push_back(s->second);
+      }
+    }
+    const std::vector<double> g_before = temperature_gradient_norm(previous_, in_before);
+    const std::vector<double> g_now = temperature_gradient_norm(now, in_now);
+    const double dt = time - previous_time_;
+    for (std::size_t k = 0; k < slots.size(); ++k) {
+      const double t0 = previous_.temperature[in_before[k]], t1 = now.temperature[in_now[k]];
+      const double w = (t0 - solidus_) / (t0 - t1);  // in (0, 1]
+      const std::size_t s = slots[k];
+      out_.time[s] = previous_time_ + w * dt;
+      out_.cooling_rate[s] = (t0 - t1) / dt;
+      out_.gradient[s] = (1.0 - w) * g_before[k] + w * g_now[k];
+      out_.niyama[s] = out_.gradient[s] / std::sqrt(out_.cooling_rate[s]);
+    }
+  }
+  previous_ = now;
+  previous_time_ = time;
+  have_previous_ = true;
+}
+
+void assign_closure_times(PorosityResult& result, const particles::ParticleSet& p,
+                          const std::vector<double>& crossing_time) {
+  const VoxelBox& box = result.fields.box;
+  const std::vector<std::int32_t>& label = result.pore_label;
+  std::vector<double> closure(result.pores.size() + 1, -std::numeric_limits<double>::infinity());
+  std::vector<char> unknown(result.pores.size() + 1, 0);
+  const double vs = box.voxel_size;
+  for (std::size_t j = 0; j < p.size(); ++j) {
+    const double r = 2.0 * p.smoothing_length[j], r2 = r * r;
+    const double x[3] = {p.x[j], p.y[j], p.z[j]};
+    std::int64_t a[3], b[3];
+    for (int d = 0; d < 3; ++d) {
+      a[d] = std::max<std::int64_t>(0, std::int64_t(std::ceil((x[d] - r) / vs)) - box.origin[d]);
+      b[d] = std::min<std::int64_t>(box.dims[d] - 1, std::int64_t(std::floor((x[d] + r) / vs)) - box.origin[d]);
+    }
+    std::int32_t last = -1;
+    for (std::int64_t k = a[2]; k <= b[2]; ++k)
+      for (std::int64_t jj = a[1]; jj <= b[1]; ++jj)
+        for (std::int64_t i = a[0]; i <= b[0]; ++i) {
+          const std::int32_t l = label[box.index(i, jj, k)];
+          if (!l || l == last) continue;
+          if ((box.centre(i, jj, k) - Eigen::Vector3d(x[0], x[1], x[2])).squaredNorm() >= r2) continue;
+          last = l;
+          if (std::isnan(crossing_time[j])) unknown[std::size_t(l)] = 1;
+          else closure[std::size_t(l)] = std::max(closure[std::size_t(l)], crossing_time[j]);
+        }
+  }
+  for (Pore& pore : result.pores) {
+    const auto k = std::size_t(pore.id);
+    pore.closure_time = (unknown[k] || !std::isfinite(closure[k])) ? nan : closure[k];
+  }
+}
+
+}  // namespace solidus::pores
