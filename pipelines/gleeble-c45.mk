@@ -21,6 +21,7 @@ BIN  := $(TOP)/build/tools
 CASE := $(TOP)/cases/gleeble-c45
 OUT  ?= $(TOP)/runs/gleeble-c45
 MATERIAL := $(TOP)/cases/materials/c45.csv
+export OMP_WAIT_POLICY ?= passive  # see docs/sph.md: libgomp's spinning starves a shared 2-core machine
 
 MESH := $(BIN)/solidus-mesh/solidus-mesh
 HEAT := $(BIN)/solidus-heat/solidus-heat

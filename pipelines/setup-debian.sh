@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package Solidus needs, with apt-get.
 # Idempotent: when everything is already installed it only runs dpkg-query (well under a second).
+#   pipelines/setup-debian.sh               what the build, the tests and the cases need
+#   pipelines/setup-debian.sh --benchmarks  also PySPH, for the side-by-side SPH benchmark
 set -euo pipefail
 
 PACKAGES=(
@@ -14,6 +16,10 @@ PACKAGES=(
   libssl-dev             # SHA-256 of input checkpoints (OpenSSL's EVP)
   python3-h5py python3-numpy python3-matplotlib  # docs: reading checkpoints without our code, charts
 )
+
+if [ "${1:-}" = "--benchmarks" ]; then
+  PACKAGES+=(python3-pysph python3-scipy)  # pipelines/benchmarks/pysph_vs_solidus.sh
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

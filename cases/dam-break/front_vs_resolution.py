@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""2D dam break at three resolutions: surge front against Martin & Moyce (1952) and Koshizuka &
+Oka (1996) (REFERENCE-DATA.md section 3), error against wall time.
+
+  cases/dam-break/front_vs_resolution.py --tool build/tools/solidus-sph/solidus-sph \
+      --out runs/dam-break --figures docs/figures [--threads 1] [--cells 20 40 60]
+
+Writes <figures>/dam_break_front.png (front against time, each resolution, both experiments),
+<figures>/dam_break_error_vs_wall_time.png and <figures>/dam_break_resolution.csv (the numbers).
+Each run: cases/dam-break/dam-break-2d.ini with --dp a/cells.
+"""
+import argparse, csv, os, subprocess, sys
+import h5py
+import numpy as np
+
+A, G = 0.1, 9.80665
+MM = np.array([[1.19, 1.44], [1.43, 1.67], [1.63, 1.89], [1.83, 2.11], [1.98, 2.33], [2.20, 2.56],
+               [2.32, 2.78], [2.51, 3.00], [2.65, 3.22], [2.83, 3.44], [2.98, 3.67], [3.11, 3.89],
+               [3.33, 4.11]])
+MM_EARLY = np.array([[0.41, 1.11], [0.84, 1.22]])
+KO = np.array([[0.0, 1.0], [0.381, 1.111], [0.769, 1.252], [1.153, 1.505], [1.537, 1.892],
+               [1.935, 2.241], [2.323, 2.615], [2.719, 3.003], [3.096, 3.624]])
+
+
+def front(path, timing_csv):
+    with open(timing_csv) as t:
+        head, values = t.read().split("\n")[:2]
+        timing = {c: float(v) for c, v in zip(head.split(","), values.split(","))}
+        timing["wall_time"] = timing["wall_time_s"]
+    with h5py.File(path, "r") as f:
+        T, Z = [], []
+        for s in sorted(f["data"].keys(), key=int):
+            g = f["data"][s]
+            sp = g["particles/fluid"]
+            x, k = sp["position/x"][:], sp["kind"][:]
+            T.append(g.attrs["time"] * np.sqrt(2 * G / A))
+            Z.append(x[k == 0].max() / A)
+    return np.array(T), np.array(Z), timing
+
+
+def errors(T, Z, ref):
+    sel = ref[:, 0] >= 1.0
+    e = np.interp(ref[sel, 0], T, Z) / ref[sel, 1] - 1.0
+    return e
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--tool", required=True)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--figures", required=True)
+    ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--cells", type=int, nargs="+", default=[20, 40, 60])
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    os.makedirs(args.figures, exist_ok=True)
+    case = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dam-break-2d.ini")
+    env = dict(os.environ, OMP_WAIT_POLICY="passive")
+    rows, curves = [], []
+    for cells in args.cells:
+        out = os.path.join(args.out, f"dam-break-2d-{cells}.h5")
+        subprocess.run([args.tool, "--config", case, "--dp", str(A / cells), "--end-time",
+                        str(3.4 / np.sqrt(2 * G / A)), "--snapshot-interval", "0.005",
+                        "--threads", str(args.threads), "--timing", out + ".timing.csv", "--output", out, "-q"],
+                       check=True, env=env)
+        T, Z, timing = front(out, out + ".timing.csv")
+        emm, eko = errors(T, Z, MM), errors(T, Z, KO)
+        rows.append({"cells_per_a": cells, "dp_m": A / cells, "particles": int(timing["particles"]),
+                     "fluid_particles": int(timing["fluid_particles"]), "steps": int(timing["steps"]),
+                     "wall_time_s": timing["wall_time"], "threads": int(timing["threads"]),
+                     "mm_mean_abs_error": np.mean(np.abs(emm)), "mm_max_abs_error": np.max(np.abs(emm)),
+                     "mm_error_T_ge_2.3": np.max(np.abs(emm[MM[MM[:, 0] >= 1.0, 0] >= 2.3])),
+                     "ko_mean_abs_error": np.mean(np.abs(eko)), "ko_max_abs_error": np.max(np.abs(eko))})
+        curves.append((cells, T, Z))
+        print(rows[-1], flush=True)
+    with open(os.path.join(args.figures, "dam_break_resolution.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    with open(os.path.join(args.figures, "dam_break_front.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["cells_per_a", "T", "Z"])
+        for cells, T, Z in curves:
+            for t, z in zip(T, Z):
+                w.writerow([cells, f"{t:.5f}", f"{z:.5f}"])
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for cells, T, Z in curves:
+        ax.plot(T, Z, label=f"SPH, dp = a/{cells}")
+    ax.plot(MM[:, 0], MM[:, 1], "ko", label="Martin & Moyce 1952")
+    ax.plot(MM_EARLY[:, 0], MM_EARLY[:, 1], "ko", mfc="none")
+    ax.plot(KO[:, 0], KO[:, 1], "rs", label="Koshizuka & Oka 1996")
+    Tr = np.linspace(0, 1.6, 20)
+    ax.plot(Tr, 1 + 2 * Tr, "k:", label="shallow water bound 1 + 2T")
+    ax.set_xlim(0, 3.5); ax.set_ylim(0.8, 5)
+    ax.set_xlabel("T = t sqrt(2g/a)"); ax.set_ylabel("Z = x/a")
+    ax.set_title("2D dam break: surge front")
+    ax.legend(); ax.grid(alpha=0.3)
+    fig.tight_layout(); fig.savefig(os.path.join(args.figures, "dam_break_front.png"), dpi=120)
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    wall = [r["wall_time_s"] for r in rows]
+    ax.loglog(wall, [r["mm_mean_abs_error"] for r in rows], "o-", label="mean |error| vs Martin & Moyce, T >= 1")
+    ax.loglog(wall, [r["mm_max_abs_error"] for r in rows], "s--", label="max |error| vs Martin & Moyce, T >= 1")
+    ax.loglog(wall, [r["ko_mean_abs_error"] for r in rows], "^-", label="mean |error| vs Koshizuka & Oka, T >= 1")
+    for r in rows:
+        ax.annotate(f"a/{r['cells_per_a']}", (r["wall_time_s"], r["mm_mean_abs_error"]))
+    ax.axhline(0.05, color="k", lw=0.8, ls=":", label="5 % target")
+    ax.set_xlabel(f"wall time [s] ({rows[0]['threads']} thread(s), shared 2-core machine)")
+    ax.set_ylabel("relative front error")
+    ax.set_title("2D dam break: front error against wall time")
+    ax.legend(fontsize=8); ax.grid(alpha=0.3, which="both")
+    fig.tight_layout(); fig.savefig(os.path.join(args.figures, "dam_break_error_vs_wall_time.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

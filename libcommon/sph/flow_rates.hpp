@@ -1,0 +1,60 @@
+#pragma once
+/// @brief The rates of weakly compressible flow for every particle, from one pass of the pair
+/// loop over a cell-ordered float copy of the state:
+///  - continuity (seed Eq. 4):  drho_i/dt = sum_j m_j v_ij . grad_i W_ij  (all particles);
+///  - momentum (seed Eq. 5, with the densities the seed's typesetting lost):
+///      dv_i/dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g  (fluid only:
+///      dynamic boundary particles, Crespo et al. 2007, solve continuity and the equation of
+///      state but not momentum);
+///  - optional Morris laminar viscosity and density diffusion (viscosity.hpp,
+///    density_diffusion.hpp);
+///  - per particle, the neighbour count and max_j |h v_ij . r_ij / (r^2 + eta^2)| for the
+///    acoustic-viscous time-step criterion.
+#include <cstdint>
+#include <vector>
+
+#include "sph/density_diffusion.hpp"
+#include "sph/kernels.hpp"
+#include "sph/neighbour_search.hpp"
+#include "sph/viscosity.hpp"
+
+namespace solidus::sph {
+
+/// What the pair loop reads, in cell order, single precision. Positions are relative to the
+/// domain's lower corner so that float keeps ~1e-7 of the domain size.
+struct PairView {
+  std::vector<float> x, y, z, vx, vy, vz, rho, p_over_rho2, mass, sound_speed, fluid;
+  // 0 for a boundary particle with neither fluid nor moving particles within its support: all
+  // its pair terms are exactly zero (v_ij = 0 between fixed walls), so the loop skips it.
+  std::vector<std::uint8_t> gathers;
+  void resize(std::size_t n);
+};
+
+/// Rates in cell order (gravity not included).
+struct FlowRates {
+  std::vector<float> ax, ay, az, drho, visc_max;
+  std::vector<std::int32_t> neighbours;
+  void resize(std::size_t n);
+};
+
+struct FlowTermsConfig {
+  int dim = 3;
+  KernelType kernel = KernelType::wendland_c2;
+  double h = 0.01;  // m
+  ArtificialViscosity artificial;
+  MorrisViscosity laminar;  // nu = 0: off
+  DensityDiffusion diffusion = DensityDiffusion::none;
+  DensityDiffusionTerm diffusion_term;
+  /// Cells of the neighbour grid per kernel support 2h: 2 (cells of side h, the 5^dim around a
+  /// particle: fewer candidates, shorter rows) or 1 (cells of side 2h, 3^dim: longer rows for SIMD).
+  int cells_per_support = 2;
+};
+
+/// One evaluation of every particle's rates. `view` and `rates` are indexed like cells.order.
+/// Runs the AVX2 + FMA build of the pair loop where the processor has it.
+void compute_flow_rates(const FlowTermsConfig& config, const CellGrid& grid, const CellList& cells,
+                        const PairView& view, FlowRates& rates);
+/// Whether compute_flow_rates() uses its AVX2 + FMA build on this processor.
+bool flow_rates_use_avx2();
+
+}  // namespace solidus::sph

@@ -1,0 +1,94 @@
+#include "sph/neighbour_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "core/error.hpp"
+
+namespace solidus::sph {
+
+CellGrid::CellGrid(const Box& domain, double cell_size, int dim) : dim_(dim) {
+  for (int a = 0; a < 3; ++a) {
+    lo_[a] = domain.lo[a];
+    if (a == 2 && dim == 2) {
+      n_[a] = 1;
+      inv_cell_[a] = 0.0;
+      continue;
+    }
+    const double len = domain.hi[a] - domain.lo[a];
+    const double n = std::max(1.0, std::floor(len / cell_size));
+    if (n > 1.0e6)
+      throw InputError("domain box: too many cells of side " + std::to_string(cell_size) +
+                       " m along axis " + std::to_string(a) + " (expected a box under 1e6 h)");
+    n_[a] = int(n);
+    // Cells at least cell_size wide, so the 3x3(x3) neighbourhood covers the support.
+    inv_cell_[a] = n / len;
+  }
+  if (double(n_[0]) * n_[1] * n_[2] > 2.0e9)
+    throw InputError("domain box: more than 2e9 cells (expected a smaller --domain)");
+}
+
+void CellList::build(const ParticleArrays& p, const CellGrid& grid) {
+  const std::size_t n = p.size();
+  const std::size_t nc = grid.cell_count();
+  start.assign(nc + 1, 0);
+  cell.resize(n);
+  order.resize(n);
+  // cell index per master particle, kept in `cell` temporarily (overwritten below).
+  std::vector<std::uint32_t> cell_of_master(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) cell_of_master[i] = grid.cell_of(p.x[i], p.y[i], p.z[i]);
+  for (std::size_t i = 0; i < n; ++i) ++start[cell_of_master[i] + 1];
+  for (std::size_t c = 0; c < nc; ++c) start[c + 1] += start[c];
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t c = cell_of_master[i];
+    const std::uint32_t k = fill[c]++;
+    order[k] = std::uint32_t(i);
+    cell[k] = c;
+  }
+}
+
+namespace {
+// Spreads the low 21 bits of v so that two zero bits separate each (3D Morton interleave).
+std::uint64_t spread3(std::uint64_t v) {
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+// Spreads the low 32 bits of v so that one zero bit separates each (2D interleave).
+std::uint64_t spread2(std::uint64_t v) {
+  v &= 0xffffffffULL;
+  v = (v | v << 16) & 0x0000ffff0000ffffULL;
+  v = (v | v << 8) & 0x00ff00ff00ff00ffULL;
+  v = (v | v << 4) & 0x0f0f0f0f0f0f0f0fULL;
+  v = (v | v << 2) & 0x3333333333333333ULL;
+  v = (v | v << 1) & 0x5555555555555555ULL;
+  return v;
+}
+}  // namespace
+
+std::vector<std::uint32_t> space_filling_order(const ParticleArrays& p, const CellGrid& grid) {
+  const std::size_t n = p.size();
+  std::vector<std::uint64_t> key(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint64_t ix = std::uint64_t(grid.coord(0, p.x[i]));
+    const std::uint64_t iy = std::uint64_t(grid.coord(1, p.y[i]));
+    key[i] = grid.dim() == 3
+                 ? spread3(ix) | spread3(iy) << 1 | spread3(std::uint64_t(grid.coord(2, p.z[i]))) << 2
+                 : spread2(ix) | spread2(iy) << 1;
+  }
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  return order;
+}
+
+}  // namespace solidus::sph

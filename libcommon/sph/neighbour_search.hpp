@@ -1,0 +1,63 @@
+#pragma once
+/// @brief Neighbour search: a cell-linked list over a fixed grid of cells of side h (half the
+/// kernel support 2h, so the 5^dim cells around a particle cover its support with fewer
+/// candidates than 3^dim cells of side 2h: 125 h^3 instead of 216 h^3 in 3D), built each force
+/// evaluation by a stable counting sort, and the periodic reordering of the particle arrays
+/// along a space-filling (Morton / Z-order) curve of cells.
+///
+/// Cells are numbered x-fastest, so the cells of a neighbourhood row (dx = -2 .. 2) are one
+/// contiguous range of the cell-sorted arrays: 25 ranges per particle in 3D, 5 in 2D.
+/// The Morton reorder keeps particles that are close in space close in memory, so the gather
+/// into cell order and the scatter back are cache-friendly. Both sorts are stable, so the
+/// order, and hence every sum, is the same for any thread count.
+#include <cstdint>
+#include <vector>
+
+#include "sph/particles.hpp"
+
+namespace solidus::sph {
+
+class CellGrid {
+ public:
+  CellGrid() = default;
+  /// Cells of side at least `cell_size` covering `domain`; in 2D one layer in z.
+  CellGrid(const Box& domain, double cell_size, int dim);
+  int dim() const { return dim_; }
+  int nx() const { return n_[0]; }
+  int ny() const { return n_[1]; }
+  int nz() const { return n_[2]; }
+  std::size_t cell_count() const { return std::size_t(n_[0]) * n_[1] * n_[2]; }
+  /// Cell coordinate along axis a of position p (clamped to the grid: the blow-up guard stops
+  /// a run before a particle leaves the domain).
+  int coord(int a, double p) const {
+    int c = int((p - lo_[a]) * inv_cell_[a]);
+    return c < 0 ? 0 : (c >= n_[a] ? n_[a] - 1 : c);
+  }
+  std::uint32_t linear(int ix, int iy, int iz) const {
+    return std::uint32_t(ix + n_[0] * (iy + n_[1] * iz));
+  }
+  std::uint32_t cell_of(double x, double y, double z) const {
+    return linear(coord(0, x), coord(1, y), dim_ == 3 ? coord(2, z) : 0);
+  }
+
+ private:
+  int dim_ = 3;
+  int n_[3] = {1, 1, 1};
+  double lo_[3] = {0, 0, 0};
+  double inv_cell_[3] = {1, 1, 1};
+};
+
+/// Particles sorted by cell: sorted position k holds master particle `order[k]`; the
+/// particles of cell c are sorted positions [start[c], start[c+1]).
+struct CellList {
+  std::vector<std::uint32_t> order;  // sorted -> master index
+  std::vector<std::uint32_t> start;  // cell_count + 1 entries
+  std::vector<std::uint32_t> cell;   // cell of each sorted position
+  void build(const ParticleArrays& p, const CellGrid& grid);
+};
+
+/// The permutation that orders particles along the Morton curve of their cells (stable:
+/// particles of one cell keep their relative order).
+std::vector<std::uint32_t> space_filling_order(const ParticleArrays& p, const CellGrid& grid);
+
+}  // namespace solidus::sph

@@ -1,0 +1,57 @@
+#pragma once
+/// @brief The one neighbour loop: for each particle (in cell order, OpenMP over particles),
+/// visit every particle of the (2 reach + 1)^dim neighbouring cells and let a `Terms` object gather its
+/// own sums. No particle writes to another's sums, so there are no atomics, and each sum is
+/// taken in the same order for any thread count: results are bitwise thread-count independent.
+///
+/// `Terms` is the physics (flow_rates.hpp today; heat conduction and solidification add their
+/// own Terms later):
+///   struct Sums;                                    // per-particle accumulators
+///   Sums begin(std::size_t i) const;                // i: sorted index
+///   void row(std::size_t i, std::uint32_t b, std::uint32_t e, float xi, float yi, float zi,
+///            Sums&) const;                          // gather from sorted particles [b, e)
+///   void finish(std::size_t i, const Sums&);        // store the sums of particle i
+///   bool gathers(std::size_t i) const;              // false: finish(i, begin(i)) without a loop
+/// `row` visits every j of a row of cells, including j = i and pairs beyond the support; terms
+/// must vanish there (the kernel gradient is 0 beyond 2h and every term carries r_ij), which
+/// keeps the inner loop branch-free so the compiler can vectorise it.
+#include <cstddef>
+
+#include "sph/neighbour_search.hpp"
+
+namespace solidus::sph {
+
+/// `reach`: how many cells either side cover the support (cells of side support / reach).
+template <int Dim, class Terms>
+void gather_pairs(const CellGrid& grid, const CellList& cells, int reach, const float* x,
+                  const float* y, const float* z, Terms& terms) {
+  const std::size_t n = cells.order.size();
+  const int nx = grid.nx(), ny = grid.ny(), nz = grid.nz();
+  const std::uint32_t* start = cells.start.data();
+#pragma omp parallel for schedule(dynamic, 128)
+  for (std::size_t i = 0; i < n; ++i) {
+    typename Terms::Sums s = terms.begin(i);
+    if (!terms.gathers(i)) {  // nothing to gather: store the empty sums
+      terms.finish(i, s);
+      continue;
+    }
+    const std::uint32_t c = cells.cell[i];
+    const int ix = int(c % std::uint32_t(nx));
+    const int iy = int((c / std::uint32_t(nx)) % std::uint32_t(ny));
+    const int iz = int(c / (std::uint32_t(nx) * std::uint32_t(ny)));
+    const int x0 = ix > reach ? ix - reach : 0, x1 = ix + reach < nx ? ix + reach : nx - 1;
+    const int y0 = iy > reach ? iy - reach : 0, y1 = iy + reach < ny ? iy + reach : ny - 1;
+    const int z0 = Dim == 3 ? (iz > reach ? iz - reach : 0) : iz;
+    const int z1 = Dim == 3 ? (iz + reach < nz ? iz + reach : nz - 1) : iz;
+    const float xi = x[i], yi = y[i], zi = Dim == 3 ? z[i] : 0.0f;
+    for (int cz = z0; cz <= z1; ++cz)
+      for (int cy = y0; cy <= y1; ++cy) {
+        const std::size_t row = std::size_t(nx) * (std::size_t(cy) + std::size_t(ny) * std::size_t(cz));
+        const std::uint32_t b = start[row + std::size_t(x0)], e = start[row + std::size_t(x1) + 1];
+        terms.row(i, b, e, xi, yi, zi, s);
+      }
+    terms.finish(i, s);
+  }
+}
+
+}  // namespace solidus::sph

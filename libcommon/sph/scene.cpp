@@ -1,0 +1,163 @@
+#include "sph/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace solidus::sph {
+
+int up_axis(const std::array<double, 3>& g, int dim) {
+  int a = 0;
+  for (int k = 1; k < dim; ++k)
+    if (std::fabs(g[k]) > std::fabs(g[a])) a = k;
+  if (g[a] == 0.0) return dim - 1;
+  return a;
+}
+
+namespace {
+
+std::array<long, 3> lattice_count(const Box& b, double dp, int dim, const char* what) {
+  std::array<long, 3> n{1, 1, 1};
+  for (int a = 0; a < dim; ++a) {
+    const double len = b.hi[a] - b.lo[a];
+    n[a] = std::lround(len / dp);
+    if (!(len > 0.0) || n[a] < 1)
+      throw InputError(std::string(what) + ": box extent along axis " + std::to_string(a) +
+                       " must be at least --dp (expected lo < hi)");
+  }
+  return n;
+}
+
+void add(ParticleArrays& p, double x, double y, double z, double m, double rho, std::int8_t kind,
+         std::int32_t motion) {
+  p.x.push_back(x);
+  p.y.push_back(y);
+  p.z.push_back(z);
+  p.x_ref.push_back(x);
+  p.y_ref.push_back(y);
+  p.z_ref.push_back(z);
+  for (auto* a : {&p.vx, &p.vy, &p.vz, &p.vx_prev, &p.vy_prev, &p.vz_prev, &p.temperature, &p.enthalpy})
+    a->push_back(0.0);
+  p.rho.push_back(rho);
+  p.rho_prev.push_back(rho);
+  p.mass.push_back(m);
+  p.kind.push_back(kind);
+  p.motion.push_back(motion);
+  p.id.push_back(p.id.size());
+  p.node_id.push_back(-1);
+}
+
+}  // namespace
+
+ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
+                           const std::array<double, 3>& gravity, std::vector<PrescribedMotion>& motions) {
+  const int dim = spec.dim;
+  const double dp = spec.dp;
+  const double volume = dim == 2 ? dp * dp : dp * dp * dp;
+  const double mass = eos.rho_ref * volume;
+  const int up = up_axis(gravity, dim);
+  const double g = std::fabs(gravity[up]);
+  const int layers = spec.wall_layers > 0 ? spec.wall_layers : int(std::ceil(2.0 * h / dp - 1e-9));
+  ParticleArrays p;
+  if (spec.fluid_blocks.empty()) throw InputError("--fluid-block: at least one fluid block is needed");
+
+  for (const Box& b : spec.fluid_blocks) {
+    const auto n = lattice_count(b, dp, dim, "--fluid-block");
+    const double top = b.lo[up] + double(n[up]) * dp;
+    for (long k = 0; k < n[2]; ++k)
+      for (long j = 0; j < n[1]; ++j)
+        for (long i = 0; i < n[0]; ++i) {
+          std::array<double, 3> r{b.lo[0] + (double(i) + 0.5) * dp, b.lo[1] + (double(j) + 0.5) * dp,
+                                  dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0};
+          // Hydrostatic start: p = rho_ref g depth below the block's top, rho from Tait.
+          const double rho = spec.hydrostatic ? eos.density(eos.rho_ref * g * (top - r[up])) : eos.rho_ref;
+          r[up] += spec.drop_height;
+          add(p, r[0], r[1], r[2], mass, rho, kind_fluid, -1);
+          const std::size_t last = p.size() - 1;
+          p.vx[last] = p.vx_prev[last] = spec.velocity[0];
+          p.vy[last] = p.vy_prev[last] = spec.velocity[1];
+          p.vz[last] = p.vz_prev[last] = dim == 3 ? spec.velocity[2] : 0.0;
+        }
+  }
+
+  // Hydrostatic walls: a tank particle beside or under a fluid block starts at the pressure of
+  // the fluid column above it, so the fluid does not first fall into walls at p = 0 and then
+  // bounce on them for seconds (an undamped vertical mode of the whole column).
+  auto wall_density = [&](double x, double y, double z) {
+    if (!spec.hydrostatic) return eos.rho_ref;
+    const double r[3] = {x, y, z};
+    double top = -std::numeric_limits<double>::infinity();
+    for (const Box& b : spec.fluid_blocks) {
+      bool beside = true;
+      for (int a = 0; a < dim; ++a)
+        if (a != up && (r[a] < b.lo[a] - (layers + 0.5) * dp || r[a] > b.hi[a] + (layers + 0.5) * dp)) beside = false;
+      if (beside) top = std::max(top, b.lo[up] + std::round((b.hi[up] - b.lo[up]) / dp) * dp);
+    }
+    return r[up] < top ? eos.density(eos.rho_ref * g * (top - r[up])) : eos.rho_ref;
+  };
+  for (const Box& b : spec.boundary_tanks) {
+    const auto n = lattice_count(b, dp, dim, "--boundary-tank");
+    std::array<long, 3> lo{-layers, -layers, dim == 3 ? -layers : 0};
+    std::array<long, 3> hi{n[0] + layers, n[1] + layers, dim == 3 ? n[2] + layers : 1};
+    hi[up] = n[up];  // open top
+    for (long k = lo[2]; k < hi[2]; ++k)
+      for (long j = lo[1]; j < hi[1]; ++j)
+        for (long i = lo[0]; i < hi[0]; ++i) {
+          const bool inside = i >= 0 && i < n[0] && j >= 0 && j < n[1] && (dim == 2 || (k >= 0 && k < n[2]));
+          if (inside) continue;
+          const double x = b.lo[0] + (double(i) + 0.5) * dp, y = b.lo[1] + (double(j) + 0.5) * dp,
+                       z = dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0;
+          add(p, x, y, z, mass, wall_density(x, y, z), kind_boundary, -1);
+        }
+  }
+
+  motions.clear();
+  std::vector<int> plate_motion(spec.boundary_plates.size(), -1);
+  for (const PlateMotion& pm : spec.plate_motions) {
+    if (pm.plate < 0 || std::size_t(pm.plate) >= spec.boundary_plates.size())
+      throw InputError("--plate-motion: plate index " + std::to_string(pm.plate) + " does not name a --boundary-plate (0.." +
+                       std::to_string(int(spec.boundary_plates.size()) - 1) + ")");
+    plate_motion[std::size_t(pm.plate)] = int(motions.size());
+    motions.push_back(pm.motion);
+  }
+  for (std::size_t q = 0; q < spec.boundary_plates.size(); ++q) {
+    const Box& b = spec.boundary_plates[q];
+    const auto n = lattice_count(b, dp, dim, "--boundary-plate");
+    for (long k = 0; k < n[2]; ++k)
+      for (long j = 0; j < n[1]; ++j)
+        for (long i = 0; i < n[0]; ++i)
+          add(p, b.lo[0] + (double(i) + 0.5) * dp, b.lo[1] + (double(j) + 0.5) * dp,
+              dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0, mass, eos.rho_ref, kind_boundary,
+              plate_motion[q]);
+  }
+  move_boundaries(p, motions, 0.0);
+  return p;
+}
+
+Box bounding_box(const ParticleArrays& p, int dim, double margin) {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    b.lo[a] = std::numeric_limits<double>::infinity();
+    b.hi[a] = -std::numeric_limits<double>::infinity();
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r[3] = {p.x[i], p.y[i], p.z[i]};
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = std::min(b.lo[a], r[a]);
+      b.hi[a] = std::max(b.hi[a], r[a]);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (a == 2 && dim == 2) {
+      b.lo[a] = b.hi[a] = 0.0;
+      continue;
+    }
+    b.lo[a] -= margin;
+    b.hi[a] += margin;
+  }
+  return b;
+}
+
+}  // namespace solidus::sph

@@ -1,0 +1,47 @@
+#pragma once
+/// @brief Scenes built from a simple description (command line or case file): fluid blocks on a
+/// lattice of spacing dp, open-topped boundary tanks and filled boundary plates of dynamic
+/// particles, an initial velocity or a drop height, hydrostatic initial density.
+///
+/// Lattice: a block [lo, hi] holds the particles lo + (i + 1/2) dp, i = 0 .. round((hi-lo)/dp) - 1
+/// per axis, so its volume is exactly represented. A tank's inner box [lo, hi] is the space the
+/// fluid may fill; its walls are `wall_layers` lattice layers outside every face except the top
+/// (the face opposite to gravity), on the same lattice as the fluid so wall and fluid fit.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sph/boundaries.hpp"
+#include "sph/eos.hpp"
+#include "sph/particles.hpp"
+
+namespace solidus::sph {
+
+struct PlateMotion {
+  int plate = 0;  // index into SceneSpec::boundary_plates
+  PrescribedMotion motion;
+};
+
+struct SceneSpec {
+  int dim = 3;
+  double dp = 0.01;  // m
+  std::vector<Box> fluid_blocks, boundary_tanks, boundary_plates;
+  int wall_layers = 0;  // 0: enough layers to cover the kernel support, ceil(2h/dp)
+  std::array<double, 3> velocity{0, 0, 0};  // m/s, initial fluid velocity
+  double drop_height = 0.0;                 // m, fluid blocks start this far above (against gravity)
+  bool hydrostatic = true;                  // initial fluid (and tank wall) density from rho g depth
+  std::vector<PlateMotion> plate_motions;
+};
+
+/// The up axis: opposite to the largest gravity component (y in 2D, z in 3D by default).
+int up_axis(const std::array<double, 3>& gravity, int dim);
+
+/// Builds the particles; ids are 0..N-1 in build order (fluid first). Returns the motions
+/// table the particles' `motion` index refers to.
+ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
+                           const std::array<double, 3>& gravity, std::vector<PrescribedMotion>& motions);
+
+/// The particles' bounding box grown by `margin` on every side (2D: z left at 0).
+Box bounding_box(const ParticleArrays& p, int dim, double margin);
+
+}  // namespace solidus::sph

@@ -1,0 +1,238 @@
+#include "sph/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace solidus::sph {
+
+FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, std::int64_t step,
+                       double time)
+    : s_(std::move(settings)), p_(std::move(particles)), step_(step), time_(time) {
+  s_.guard.dim = s_.terms.dim;
+  if (s_.terms.cells_per_support < 1 || s_.terms.cells_per_support > 4)
+    throw InputError("--cells-per-support: expected 1..4, got " + std::to_string(s_.terms.cells_per_support));
+  grid_ = CellGrid(s_.guard.domain, 2.0 * s_.terms.h / s_.terms.cells_per_support, s_.terms.dim);
+  if (p_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+    throw InputError("particles: more than 2^32 - 1 particles");
+  const std::size_t n = p_.size();
+  for (auto* a : {&ax_, &ay_, &az_, &drho_, &visc_max_}) a->assign(n, 0.0);
+  if (s_.integrator == Integrator::symplectic)
+    for (auto* a : {&x0_, &y0_, &z0_, &vx0_, &vy0_, &vz0_, &rho0_}) a->assign(n, 0.0);
+  view_.resize(n);
+  rates_.resize(n);
+}
+
+std::optional<BlowUp> FlowSolver::check() const {
+  return check_state(p_, s_.guard, s_.eos.rho_ref, step_, time_);
+}
+
+void FlowSolver::mark_gathering_particles() {
+  const std::size_t n = p_.size();
+  cell_active_.assign(grid_.cell_count(), 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t m = cells_.order[k];
+    if (p_.kind[m] == kind_fluid || p_.motion[m] >= 0) cell_active_[cells_.cell[k]] = 1;
+  }
+  const int reach = s_.terms.cells_per_support, nx = grid_.nx(), ny = grid_.ny(), nz = grid_.nz();
+  const bool three = s_.terms.dim == 3;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t m = cells_.order[k];
+    if (p_.kind[m] == kind_fluid || p_.motion[m] >= 0) {
+      view_.gathers[k] = 1;
+      continue;
+    }
+    const std::uint32_t c = cells_.cell[k];
+    const int ix = int(c % std::uint32_t(nx)), iy = int(c / std::uint32_t(nx) % std::uint32_t(ny)),
+              iz = int(c / (std::uint32_t(nx) * std::uint32_t(ny)));
+    std::uint8_t any = 0;
+    for (int cz = three ? std::max(0, iz - reach) : iz; cz <= (three ? std::min(nz - 1, iz + reach) : iz) && !any; ++cz)
+      for (int cy = std::max(0, iy - reach); cy <= std::min(ny - 1, iy + reach) && !any; ++cy)
+        for (int cx = std::max(0, ix - reach); cx <= std::min(nx - 1, ix + reach); ++cx)
+          if (cell_active_[grid_.linear(cx, cy, cz)]) {
+            any = 1;
+            break;
+          }
+    view_.gathers[k] = any;
+  }
+}
+
+std::int64_t FlowSolver::evaluate_rates() {
+  const std::size_t n = p_.size();
+  cells_.build(p_, grid_);
+  const double lx = s_.guard.domain.lo[0], ly = s_.guard.domain.lo[1],
+               lz = s_.terms.dim == 3 ? s_.guard.domain.lo[2] : 0.0;
+  const TaitEos eos = s_.eos;
+  const double b = eos.b(), inv_rho_ref = 1.0 / eos.rho_ref;
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t m = cells_.order[k];
+    view_.x[k] = float(p_.x[m] - lx);
+    view_.y[k] = float(p_.y[m] - ly);
+    view_.z[k] = float(p_.z[m] - lz);
+    view_.vx[k] = float(p_.vx[m]);
+    view_.vy[k] = float(p_.vy[m]);
+    view_.vz[k] = float(p_.vz[m]);
+    const double rho = p_.rho[m];
+    // Tait with gamma = 7 by repeated squaring; the sound speed c0 (rho/rho_ref)^3.
+    const double r = rho * inv_rho_ref, r2 = r * r, r3 = r2 * r;
+    const double pressure = eos.gamma == 7.0 ? b * (r3 * r3 * r - 1.0) : eos.pressure(rho);
+    view_.rho[k] = float(rho);
+    view_.p_over_rho2[k] = float(pressure / (rho * rho));
+    view_.sound_speed[k] = float(eos.gamma == 7.0 ? eos.c0 * r3 : eos.sound_speed(rho));
+    view_.mass[k] = float(p_.mass[m]);
+    view_.fluid[k] = p_.kind[m] == kind_fluid ? 1.0f : 0.0f;
+  }
+  mark_gathering_particles();
+  compute_flow_rates(s_.terms, grid_, cells_, view_, rates_);
+  const double gx = s_.gravity[0], gy = s_.gravity[1], gz = s_.terms.dim == 3 ? s_.gravity[2] : 0.0;
+  std::int64_t pairs = 0;
+#pragma omp parallel for schedule(static) reduction(+ : pairs)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t m = cells_.order[k];
+    const bool fluid = p_.kind[m] == kind_fluid;
+    ax_[m] = fluid ? double(rates_.ax[k]) + gx : 0.0;
+    ay_[m] = fluid ? double(rates_.ay[k]) + gy : 0.0;
+    az_[m] = fluid ? double(rates_.az[k]) + gz : 0.0;
+    drho_[m] = double(rates_.drho[k]);
+    visc_max_[m] = double(rates_.visc_max[k]);
+    pairs += rates_.neighbours[k];
+  }
+  return pairs;
+}
+
+DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
+  DtCriteria c;
+  const double h = s_.terms.h;
+  std::size_t arg_f = 0, arg_cv = 0;
+  const TaitEos& eos = s_.eos;
+  for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
+    if (p_.kind[i] == kind_fluid) {
+      const double a = std::sqrt(ax_[i] * ax_[i] + ay_[i] * ay_[i] + az_[i] * az_[i]);
+      const double dt_f = a > 0.0 ? std::sqrt(h / a) : std::numeric_limits<double>::infinity();
+      if (dt_f < c.force) {
+        c.force = dt_f;
+        arg_f = i;
+      }
+    }
+    const double r = p_.rho[i] / eos.rho_ref;
+    const double ci = eos.gamma == 7.0 ? eos.c0 * r * r * r : eos.sound_speed(p_.rho[i]);
+    const double dt_cv = h / (ci + visc_max_[i]);
+    if (dt_cv < c.acoustic_viscous) {
+      c.acoustic_viscous = dt_cv;
+      arg_cv = i;
+    }
+  }
+  const double nu = s_.terms.laminar.nu;
+  if (nu > 0.0) c.viscous = 0.125 * h * h / nu;
+  if (binding_particle) *binding_particle = c.force <= c.acoustic_viscous ? arg_f : arg_cv;
+  return c;
+}
+
+std::optional<BlowUp> FlowSolver::advance(StepReport& report) {
+  const std::size_t n = p_.size();
+  if (s_.reorder_every > 0 && step_ % s_.reorder_every == 0) p_.permute(space_filling_order(p_, grid_));
+  report = StepReport{};
+  report.pairs = evaluate_rates();
+  report.force_evaluations = 1;
+  std::size_t binding_particle = 0;
+  const DtChoice choice = choose_dt(criteria(&binding_particle), s_.cfl);
+  report.dt = choice.dt;
+  report.binding = choice.binding;
+  if (auto bad = check_dt(choice.dt, s_.guard, p_, binding_particle, step_, time_, to_string(choice.binding)))
+    return bad;
+  const double dt = choice.dt;
+  const double rho_ref = s_.eos.rho_ref;
+
+  if (s_.integrator == Integrator::verlet) {
+    const bool first_order = s_.verlet_correction_every <= 1 || step_ % s_.verlet_correction_every == 0;
+    const double half_dt2 = 0.5 * dt * dt;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double rho_new = first_order ? p_.rho[i] + dt * drho_[i] : p_.rho_prev[i] + 2.0 * dt * drho_[i];
+      p_.rho_prev[i] = p_.rho[i];
+      p_.rho[i] = rho_new;
+      if (p_.kind[i] != kind_fluid) continue;
+      double vx = first_order ? p_.vx[i] + dt * ax_[i] : p_.vx_prev[i] + 2.0 * dt * ax_[i];
+      double vy = first_order ? p_.vy[i] + dt * ay_[i] : p_.vy_prev[i] + 2.0 * dt * ay_[i];
+      double vz = first_order ? p_.vz[i] + dt * az_[i] : p_.vz_prev[i] + 2.0 * dt * az_[i];
+      p_.x[i] += dt * p_.vx[i] + half_dt2 * ax_[i];
+      p_.y[i] += dt * p_.vy[i] + half_dt2 * ay_[i];
+      p_.z[i] += dt * p_.vz[i] + half_dt2 * az_[i];
+      p_.vx_prev[i] = p_.vx[i];
+      p_.vy_prev[i] = p_.vy[i];
+      p_.vz_prev[i] = p_.vz[i];
+      p_.vx[i] = vx;
+      p_.vy[i] = vy;
+      p_.vz[i] = vz;
+    }
+    time_ += dt;
+    move_boundaries(p_, s_.motions, time_);
+    clamp_boundary_density(p_, rho_ref);
+  } else {
+    // Predictor: half step with the rates at n.
+    const double hdt = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      x0_[i] = p_.x[i];
+      y0_[i] = p_.y[i];
+      z0_[i] = p_.z[i];
+      vx0_[i] = p_.vx[i];
+      vy0_[i] = p_.vy[i];
+      vz0_[i] = p_.vz[i];
+      rho0_[i] = p_.rho[i];
+      p_.rho[i] += hdt * drho_[i];
+      if (p_.kind[i] != kind_fluid) continue;
+      p_.x[i] += hdt * p_.vx[i];
+      p_.y[i] += hdt * p_.vy[i];
+      p_.z[i] += hdt * p_.vz[i];
+      p_.vx[i] += hdt * ax_[i];
+      p_.vy[i] += hdt * ay_[i];
+      p_.vz[i] += hdt * az_[i];
+    }
+    move_boundaries(p_, s_.motions, time_ + hdt);
+    clamp_boundary_density(p_, rho_ref);
+    report.pairs += evaluate_rates();
+    report.force_evaluations = 2;
+    // Corrector with the rates at n + 1/2.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double eps = -drho_[i] / p_.rho[i] * dt;
+      p_.rho[i] = rho0_[i] * (2.0 - eps) / (2.0 + eps);
+      p_.rho_prev[i] = p_.rho[i];
+      if (p_.kind[i] != kind_fluid) continue;
+      const double vx = vx0_[i] + dt * ax_[i], vy = vy0_[i] + dt * ay_[i], vz = vz0_[i] + dt * az_[i];
+      p_.x[i] = x0_[i] + hdt * (vx0_[i] + vx);
+      p_.y[i] = y0_[i] + hdt * (vy0_[i] + vy);
+      p_.z[i] = z0_[i] + hdt * (vz0_[i] + vz);
+      p_.vx[i] = p_.vx_prev[i] = vx;
+      p_.vy[i] = p_.vy_prev[i] = vy;
+      p_.vz[i] = p_.vz_prev[i] = vz;
+    }
+    time_ += dt;
+    move_boundaries(p_, s_.motions, time_);
+    clamp_boundary_density(p_, rho_ref);
+  }
+  ++step_;
+  return check_state(p_, s_.guard, rho_ref, step_, time_);
+}
+
+StateSummary FlowSolver::summary() const {
+  StateSummary s;
+  s.min_density = std::numeric_limits<double>::infinity();
+  s.max_density = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
+    s.min_density = std::min(s.min_density, p_.rho[i]);
+    s.max_density = std::max(s.max_density, p_.rho[i]);
+    if (p_.kind[i] != kind_fluid) continue;
+    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
+    s.kinetic_energy += 0.5 * p_.mass[i] * v2;
+    s.max_speed = std::max(s.max_speed, std::sqrt(v2));
+  }
+  return s;
+}
+
+}  // namespace solidus::sph

@@ -1,0 +1,87 @@
+#pragma once
+/// @brief Weakly compressible SPH flow solver: one class that owns the particle state, the
+/// cell grid and the scratch arrays, and advances the state one adaptive time step at a time.
+/// Physics: flow_rates.hpp; integration and time step: time_stepping.hpp; walls:
+/// boundaries.hpp; self-diagnosis: blowup_guard.hpp. No allocation in the step loop once
+/// the first step has sized the scratch arrays.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "sph/blowup_guard.hpp"
+#include "sph/boundaries.hpp"
+#include "sph/eos.hpp"
+#include "sph/flow_rates.hpp"
+#include "sph/neighbour_search.hpp"
+#include "sph/particles.hpp"
+#include "sph/time_stepping.hpp"
+
+namespace solidus::sph {
+
+struct SolverSettings {
+  FlowTermsConfig terms;                   // dimension, kernel, h, viscosity, density diffusion
+  TaitEos eos;                             // rho_ref, c0, gamma = 7
+  std::array<double, 3> gravity{0, 0, -9.80665};  // m/s^2
+  Integrator integrator = Integrator::verlet;
+  int verlet_correction_every = 40;        // steps
+  double cfl = 0.2;
+  int reorder_every = 20;                  // steps between space-filling-curve reorders
+  GuardSettings guard;                     // domain box, density band, dt floor
+  std::vector<PrescribedMotion> motions;   // indexed by ParticleArrays::motion
+};
+
+/// What one step did (for the run series and the progress line).
+struct StepReport {
+  double dt = 0.0;
+  DtCriterion binding = DtCriterion::acoustic_viscous;
+  std::int64_t pairs = 0;        // neighbour pairs gathered, summed over the step's force evaluations
+  int force_evaluations = 0;
+};
+
+/// Whole-state summaries (serial sums in memory order: deterministic).
+struct StateSummary {
+  double kinetic_energy = 0.0;  // J (fluid), per metre of depth in 2D
+  double max_speed = 0.0;       // m/s (fluid)
+  double min_density = 0.0, max_density = 0.0;  // kg/m^3 (all particles)
+};
+
+class FlowSolver {
+ public:
+  FlowSolver(SolverSettings settings, ParticleArrays particles, std::int64_t step = 0,
+             double time = 0.0);
+
+  /// Advances one step. Returns the blow-up if the guard fired (the state is then not to be
+  /// trusted; the caller keeps its last snapshot).
+  std::optional<BlowUp> advance(StepReport& report);
+
+  const ParticleArrays& particles() const { return p_; }
+  std::int64_t step() const { return step_; }
+  double time() const { return time_; }
+  const SolverSettings& settings() const { return s_; }
+  StateSummary summary() const;
+  /// Checks the state as it is (the initial state, before the first step).
+  std::optional<BlowUp> check() const;
+
+ private:
+  // Builds the cell list, gathers the float view, runs the pair loop and scatters the rates
+  // (plus gravity) to ax_, ay_, az_, drho_ in memory order. Returns the pairs gathered.
+  std::int64_t evaluate_rates();
+  // Flags the boundary particles that have a fluid or moving particle within reach.
+  void mark_gathering_particles();
+  DtCriteria criteria(std::size_t* binding_particle) const;
+
+  SolverSettings s_;
+  ParticleArrays p_;
+  std::int64_t step_ = 0;
+  double time_ = 0.0;
+  CellGrid grid_;
+  CellList cells_;
+  PairView view_;
+  FlowRates rates_;
+  std::vector<std::uint8_t> cell_active_;  // cell holds a fluid or moving particle
+  std::vector<double> ax_, ay_, az_, drho_, visc_max_;
+  std::vector<double> x0_, y0_, z0_, vx0_, vy0_, vz0_, rho0_;  // symplectic: state at n
+};
+
+}  // namespace solidus::sph

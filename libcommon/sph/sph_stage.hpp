@@ -1,0 +1,92 @@
+#pragma once
+/// @brief The SPH stage as a library function (solidus-sph's main() only parses options): builds
+/// a scene from the options (or reads a seed checkpoint's particles), runs the flow solver to
+/// the end time, and writes a Stage::sph checkpoint with particle snapshots, the "run" series
+/// and the resume state /state/sph. A blow-up stops the run: the output keeps every snapshot
+/// written so far, its status says why, and a RunError names criterion, particle and step.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/tool.hpp"
+#include "sph/scene.hpp"
+#include "sph/solver.hpp"
+
+namespace solidus::sph {
+
+struct SphOptions {
+  // Input / output.
+  std::filesystem::path input;   // Stage::seed checkpoint (optional; else the scene options)
+  std::filesystem::path output;  // Stage::sph checkpoint
+  std::filesystem::path resume;  // continue from this output's last snapshot
+  std::string species;           // default: "fluid" for scenes, "steel" for a seed input
+  // Scene.
+  int dimension = 3;
+  double dp = 0.01;       // m
+  double h_factor = 1.3;  // h = h_factor dp
+  std::vector<std::string> fluid_blocks, boundary_tanks, boundary_plates, plate_motions;
+  int wall_layers = 0;
+  std::string velocity = "0 0 0";  // m/s
+  double drop_height = 0.0;        // m
+  bool hydrostatic = true;
+  std::string domain;              // "x0 y0 [z0] x1 y1 [z1]", m; empty: particles' box + margin
+  double domain_margin = 0.25;     // of the largest extent, plus 4 h
+  // Physics.
+  double rho_ref = 0.0;        // kg/m^3; 0: 1000 for a scene, the fluid particles' mean density for a seed input
+  double sound_speed = 30.0;   // m/s
+  std::string gravity;         // m/s^2; empty: -9.80665 along y (2D) or z (3D)
+  std::string kernel = "wendland";
+  double alpha = 0.1, beta = 0.0;
+  double viscosity = 0.0;      // m^2/s, Morris laminar viscosity (0: off)
+  std::string density_diffusion = "none";
+  double delta = 0.1;
+  std::string integrator = "verlet";
+  int verlet_correction_every = 40;
+  double cfl = 0.2;
+  int reorder_every = 20;
+  int cells_per_support = 2;
+  double max_density_deviation = 0.3;
+  double dt_floor = 1e-9;  // s
+  // Run control.
+  double end_time = 1.0;              // s
+  std::int64_t max_steps = 0;         // stop at this absolute step number (0: no limit)
+  double snapshot_interval = 0.05;    // s (0: off)
+  std::int64_t snapshot_every = 0;    // steps (0: off)
+  std::int64_t series_every = 10;     // steps between rows of the "run" series
+  int threads = 0;                    // OpenMP threads (0: OpenMP's default)
+  std::filesystem::path timing;       // CSV of this run's wall-clock figures (empty: none)
+};
+
+/// Declares every option on a CLI11 app (the tool, and tests that parse case files).
+void add_sph_options(CLI::App& app, SphOptions& options);
+
+struct SphRunSummary {
+  std::int64_t steps = 0;            // steps taken by this run
+  std::int64_t final_step = 0;
+  double final_time = 0.0;           // s
+  std::size_t particles = 0, fluid = 0;
+  std::int64_t pairs = 0;            // neighbour pairs gathered, all force evaluations
+  std::int64_t force_evaluations = 0;
+  double wall_seconds = 0.0;         // time stepping only
+  double mean_neighbours() const {
+    return force_evaluations ? double(pairs) / (double(force_evaluations) * double(particles)) : 0.0;
+  }
+  double particle_steps_per_second() const {
+    return wall_seconds > 0 ? double(steps) * double(particles) / wall_seconds : 0.0;
+  }
+  double pairs_per_second() const { return wall_seconds > 0 ? double(pairs) / wall_seconds : 0.0; }
+  int binding_counts[3] = {0, 0, 0};  // steps bound by force, acoustic-viscous, viscous
+};
+
+/// The solver settings and initial particles the options describe (no file written).
+struct SphSetup {
+  SolverSettings settings;
+  ParticleArrays particles;
+  std::string species;
+};
+SphSetup setup_from(const SphOptions& options);
+
+SphRunSummary run_sph(const SphOptions& options, const cli::ToolContext& context);
+
+}  // namespace solidus::sph

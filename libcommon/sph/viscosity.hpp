@@ -1,0 +1,29 @@
+#pragma once
+/// @brief Viscous pair terms.
+///  - Monaghan (1992) artificial viscosity Pi_ij, added to the pressure term of the momentum
+///    equation (seed Eq. 5): Pi_ij = (-alpha cbar mu + beta mu^2) / rhobar for approaching
+///    pairs (v_ij . r_ij < 0), 0 otherwise; mu = h v_ij . r_ij / (r^2 + eta^2), eta^2 = 0.01 h^2.
+///  - Morris, Fox & Zhu (1997) laminar viscosity for a physical kinematic viscosity nu:
+///    dv_i/dt += sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (r_ij . grad_i W) / (r^2 + eta^2) v_ij,
+///    with mu = rho nu. Solidification will make nu (and hence mu) per particle.
+namespace solidus::sph {
+
+struct ArtificialViscosity {
+  float alpha = 0.1f, beta = 0.0f;
+  /// mu_ij, zero for separating pairs. `vr` = v_ij . r_ij, `h_over_r2eta2` = h / (r^2 + eta^2).
+  [[gnu::always_inline]] static float mu(float vr, float h_over_r2eta2) { return (vr < 0.0f ? vr : 0.0f) * h_over_r2eta2; }
+  [[gnu::always_inline]] float pi(float mu_ij, float c_bar, float rho_bar) const {
+    return (-alpha * c_bar * mu_ij + beta * mu_ij * mu_ij) / rho_bar;
+  }
+};
+
+struct MorrisViscosity {
+  float nu = 0.0f;  // m^2/s
+  /// The scalar that multiplies v_ij: m_j nu (rho_i + rho_j)/(rho_i rho_j) F r^2 / (r^2 + eta^2),
+  /// with grad_i W = F r_ij (so r_ij . grad_i W = F r^2 <= 0: the term damps v_ij).
+  [[gnu::always_inline]] float factor(float m_j, float rho_i, float rho_j, float f_r2_over_r2eta2) const {
+    return m_j * nu * (rho_i + rho_j) / (rho_i * rho_j) * f_r2_over_r2eta2;
+  }
+};
+
+}  // namespace solidus::sph

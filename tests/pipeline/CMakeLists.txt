@@ -1,0 +1,11 @@
+# End to end: every stage chained through its checkpoints on a tiny specimen, twice, then
+# solidus-info on every output, the provenance chain, and h5diff between the two runs.
+add_test(NAME Pipeline.ChainIsCompleteAndReproducible
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_chain.sh ${PROJECT_BINARY_DIR}/tools
+                 ${PROJECT_SOURCE_DIR}/cases/materials/c45.csv)
+set_tests_properties(Pipeline.ChainIsCompleteAndReproducible PROPERTIES LABELS pipeline TIMEOUT 600)
+# docs/tools.md is generated from the tools' --help and must match them.
+add_test(NAME Docs.ToolReferenceMatchesHelp
+         COMMAND bash ${PROJECT_SOURCE_DIR}/pipelines/tool-docs.sh --check)
+set_tests_properties(Docs.ToolReferenceMatchesHelp PROPERTIES LABELS pipeline
+                     ENVIRONMENT "SOLIDUS_BIN=${PROJECT_BINARY_DIR}/tools")

@@ -1,0 +1,20 @@
+add_executable(test_sph
+  test_blowup.cpp
+  test_conservation.cpp
+  test_dam_break.cpp
+  test_determinism.cpp
+  test_hydrostatic.cpp
+  test_inputs.cpp
+  test_kernels.cpp
+  test_neighbours.cpp
+)
+target_include_directories(test_sph PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+target_link_libraries(test_sph PRIVATE solidus_sph GTest::gtest_main)
+# Passive OpenMP waiting: on a machine shared by several builds, spinning threads at the
+# step loop's barriers cost 10x (measured); results do not depend on it.
+gtest_discover_tests(test_sph PROPERTIES LABELS sph ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
+if(SOLIDUS_BUILD_BENCHMARKS)
+  add_executable(bench_sph bench_sph.cpp)
+  target_link_libraries(bench_sph PRIVATE solidus_sph benchmark::benchmark)
+endif()

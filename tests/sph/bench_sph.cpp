@@ -1,0 +1,89 @@
+// bench_sph: throughput of the SPH flow solver on the 3D dam break (column a x a x 2a in an
+// open tank 4a x a x 2a, a = 0.1 m, the scene of pipelines/benchmarks/pysph_vs_solidus.sh;
+// Wendland C2, h = 1.3 dp, c0 = 20 m/s, CFL 0.2, Verlet), at several
+// sizes up to one million fluid particles, for 1 and 2 threads. One benchmark iteration is one
+// time step (one force evaluation). Counters:
+//   particle_steps/s   particles (fluid + boundary) x steps per second
+//   fluid_steps/s      fluid particles x steps per second
+//   pairs/s            neighbour pairs gathered per second (each pair a particle gathers, once
+//                      per force evaluation: i-j and j-i both count)
+//   neighbours         mean pairs per particle and evaluation
+//   pairs/cpu_s        pairs per second of process CPU time (all threads): on a shared machine
+//                      the wall-clock rates above depend on the load, this one much less
+// Arguments: /<column cells a/dp>/<threads>/<neighbour-grid cells per support: 2 = cells of
+// side h (the default), 1 = side 2h>. The first steps of the release are timed (after
+// 2 warm-up steps), when the column has barely moved.
+// Run: build-*/tests/sph/bench_sph --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <ctime>
+#include <map>
+#include <memory>
+
+#include "sph/sph_stage.hpp"
+
+using namespace solidus::sph;
+
+namespace {
+
+SphOptions dam_break_3d(int cells) {
+  const double a = 0.1, dp = a / cells;
+  SphOptions o;
+  o.dimension = 3;
+  o.dp = dp;
+  o.h_factor = 1.3;
+  o.fluid_blocks = {"0 0 0 0.1 0.1 0.2"};
+  o.boundary_tanks = {"0 0 0 0.4 0.1 0.2"};
+  o.rho_ref = 1000.0;
+  o.sound_speed = 20.0;
+  o.alpha = 0.1;
+  return o;
+}
+
+void BM_DamBreak3D(benchmark::State& state) {
+  const int cells = int(state.range(0));
+  const int threads = int(state.range(1));
+  omp_set_num_threads(threads);
+  SphOptions options = dam_break_3d(cells);
+  options.cells_per_support = int(state.range(2));
+  SphSetup setup = setup_from(options);
+  const std::size_t fluid = setup.particles.fluid_count();
+  FlowSolver solver(std::move(setup.settings), std::move(setup.particles));
+  StepReport r;
+  for (int i = 0; i < 2; ++i) solver.advance(r);
+  std::int64_t pairs = 0, steps = 0;
+  const std::clock_t cpu0 = std::clock();
+  for (auto _ : state) {
+    auto bad = solver.advance(r);
+    if (bad) {
+      state.SkipWithError(bad->message.c_str());
+      break;
+    }
+    pairs += r.pairs;
+    ++steps;
+  }
+  const double cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  const double n = double(solver.particles().size());
+  state.counters["pairs/cpu_s"] = cpu_s > 0 ? double(pairs) / cpu_s : 0.0;
+  state.counters["particle_steps/cpu_s"] = cpu_s > 0 ? n * double(steps) / cpu_s : 0.0;
+  state.counters["particles"] = n;
+  state.counters["fluid"] = double(fluid);
+  state.counters["particle_steps/s"] = benchmark::Counter(n * double(steps), benchmark::Counter::kIsRate);
+  state.counters["fluid_steps/s"] = benchmark::Counter(double(fluid) * double(steps), benchmark::Counter::kIsRate);
+  state.counters["pairs/s"] = benchmark::Counter(double(pairs), benchmark::Counter::kIsRate);
+  state.counters["neighbours"] = steps ? double(pairs) / (double(steps) * n) : 0.0;
+}
+
+}  // namespace
+
+// a/dp = 20, 40, 63, 79: about 16 k, 128 k, 500 k and 1 M fluid particles.
+BENCHMARK(BM_DamBreak3D)
+    ->ArgsProduct({{20, 40, 63, 79}, {1, 2}, {2}})
+    ->Args({40, 1, 1})
+    ->Args({40, 2, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+
+BENCHMARK_MAIN();

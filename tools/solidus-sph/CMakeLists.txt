@@ -1,0 +1,3 @@
+add_executable(solidus-sph main.cpp)
+target_link_libraries(solidus-sph PRIVATE solidus_sph)
+install(TARGETS solidus-sph)

@@ -1,0 +1,20 @@
+// solidus-sph: weakly compressible SPH flow (seed Eqs. 4-6) of a scene or a seed checkpoint.
+//   solidus-sph --config cases/dam-break/dam-break-2d.ini --output runs/dam-break-2d.h5
+//   solidus-sph --input seed.h5 --sound-speed 30 --end-time 0.5 --output sph.h5
+//   solidus-sph --config ... --resume sph.h5 --end-time 1.0 --output sph.h5
+// See docs/sph.md.
+#include "sph/sph_stage.hpp"
+
+int main(int argc, char** argv) {
+  solidus::sph::SphOptions options;
+  return solidus::cli::run_tool(
+      argc, argv,
+      {"solidus-sph",
+       "Weakly compressible SPH (continuity, momentum with Monaghan artificial viscosity, Tait "
+       "equation of state, dynamic boundary particles) of a scene described by the options or of "
+       "a seed checkpoint's particles. Writes a Stage::sph checkpoint with particle snapshots, the "
+       "'run' series and the state for --resume. Stops itself on a blow-up (exit 1), keeping its "
+       "last good snapshot."},
+      [&](CLI::App& app) { solidus::sph::add_sph_options(app, options); },
+      [&](const solidus::cli::ToolContext& context) { solidus::sph::run_sph(options, context); });
+}
