@@ -1,6 +1,8 @@
 #include "cli/tool.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
@@ -48,6 +50,17 @@ int run_tool(int argc, char** argv, const ToolInfo& info,
     std::cerr << info.name << ": " << e.what() << '\n';
     return 1;
   }
+}
+
+Eigen::Vector3d parse_point(const std::string& text, const std::string& option) {
+  std::string s = text;
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::istringstream in(s);
+  Eigen::Vector3d x;
+  std::string extra;
+  if (!(in >> x[0] >> x[1] >> x[2]) || (in >> extra))
+    throw InputError(option + ": '" + text + "' is not a point x,y,z in metres");
+  return x;
 }
 
 CLI::Validator positive() {

@@ -9,6 +9,7 @@
 // 2 bad input or usage (CLI11 parse errors, InputError). One-line messages on stderr,
 // prefixed by the tool name.
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 
 #include <functional>
 #include <string>
@@ -34,6 +35,9 @@ struct ToolContext {
 int run_tool(int argc, char** argv, const ToolInfo& info,
              const std::function<void(CLI::App&)>& add_options,
              const std::function<void(const ToolContext&)>& run);
+
+// A point option "x,y,z" (or "x y z") in metres; InputError naming `option` otherwise.
+Eigen::Vector3d parse_point(const std::string& text, const std::string& option);
 
 // CLI11 validators for common physical options.
 CLI::Validator positive();     // > 0

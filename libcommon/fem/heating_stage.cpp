@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "io/checkpoint.hpp"
@@ -49,7 +50,7 @@ HeatingSettings heating_settings(const HeatStageOptions& o) {
   s.gains = PidGains{o.kp, o.ki, o.kd, 0.0};
   s.max_voltage = o.max_voltage;
   s.max_current = o.max_current;
-  s.control_point = parse_point(o.control_point, "--control-point");
+  s.control_point = cli::parse_point(o.control_point, "--control-point");
   for (const auto& p : o.probes) s.probes.push_back(parse_probe(p, "--probe"));
   s.snapshot_interval = o.snapshot_interval;
   return s;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 
 namespace solidus::fem {
@@ -50,22 +51,11 @@ Probe locate_probe(const mesh::TetMesh& mesh, const std::string& name, const Eig
   return p;
 }
 
-Eigen::Vector3d parse_point(const std::string& text, const std::string& option) {
-  std::string s = text;
-  std::replace(s.begin(), s.end(), ',', ' ');
-  std::istringstream in(s);
-  Eigen::Vector3d x;
-  std::string extra;
-  if (!(in >> x[0] >> x[1] >> x[2]) || (in >> extra))
-    throw InputError(option + ": '" + text + "' is not a point x,y,z in metres");
-  return x;
-}
-
 std::pair<std::string, Eigen::Vector3d> parse_probe(const std::string& text, const std::string& option) {
   const auto colon = text.find(':');
   if (colon == std::string::npos || colon == 0)
     throw InputError(option + ": '" + text + "' is not NAME:x,y,z (metres)");
-  return {text.substr(0, colon), parse_point(text.substr(colon + 1), option)};
+  return {text.substr(0, colon), cli::parse_point(text.substr(colon + 1), option)};
 }
 
 }  // namespace solidus::fem

@@ -28,6 +28,5 @@ Probe locate_probe(const mesh::TetMesh& mesh, const std::string& name, const Eig
 
 // Parses "name:x,y,z" (m); InputError naming `option`.
 std::pair<std::string, Eigen::Vector3d> parse_probe(const std::string& text, const std::string& option);
-Eigen::Vector3d parse_point(const std::string& text, const std::string& option);
 
 }  // namespace solidus::fem

@@ -4,23 +4,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
 
 namespace solidus::meshing {
-
-namespace {
-Eigen::Vector3d parse_corner(const std::string& text, const std::string& option) {
-  std::string s = text;
-  std::replace(s.begin(), s.end(), ',', ' ');
-  std::istringstream in(s);
-  Eigen::Vector3d x;
-  std::string extra;
-  if (!(in >> x[0] >> x[1] >> x[2]) || (in >> extra))
-    throw InputError(option + ": '" + text + "' is not a point x,y,z in metres");
-  return x;
-}
-}  // namespace
 
 mesh::TetMesh build_mesh(const MeshStageOptions& o) {
   if (o.shape == "cylinder") {
@@ -37,8 +25,8 @@ mesh::TetMesh build_mesh(const MeshStageOptions& o) {
   }
   if (o.shape == "box") {
     BoxSpec spec;
-    spec.lower = parse_corner(o.box_lower, "--box-lower");
-    spec.upper = parse_corner(o.box_upper, "--box-upper");
+    spec.lower = cli::parse_point(o.box_lower, "--box-lower");
+    spec.upper = cli::parse_point(o.box_upper, "--box-upper");
     spec.element_size = o.element_size;
     return make_box(spec);
   }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cli/tool.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "io/checkpoint.hpp"
@@ -30,26 +31,10 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
 
 }  // namespace
 
-std::vector<double> parse_point(const std::string& text, const std::string& option) {
-  std::vector<double> v;
-  if (text.empty()) return v;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-      x = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(x)) {
-      throw InputError(option + ": expected x,y,z in m, got '" + text + "'");
-    }
-    v.push_back(x);
-  }
-  if (v.size() != 3) throw InputError(option + ": expected three values x,y,z in m, got '" + text + "'");
-  return v;
+std::vector<double> parse_optional_point(const std::string& text, const std::string& option) {
+  if (text.empty()) return {};
+  const Eigen::Vector3d p = cli::parse_point(text, option);
+  return {p.x(), p.y(), p.z()};
 }
 
 SeedSpec seed_spec_from(const SeedStageOptions& o, const materials::Material& material) {

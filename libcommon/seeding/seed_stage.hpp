@@ -55,7 +55,7 @@ SeedSpec seed_spec_from(const SeedStageOptions& options, const materials::Materi
 SeedStageSummary run_seed_stage(const SeedStageOptions& options, const cli::ToolContext& context);
 
 // "x,y,z" (m) -> three values; "" -> none. InputError naming `option` otherwise.
-std::vector<double> parse_point(const std::string& text, const std::string& option);
+std::vector<double> parse_optional_point(const std::string& text, const std::string& option);
 
 // Sums over the fluid particles: volume (count x lattice volume), mass, and enthalpy sum m H.
 RegionIntegrals fluid_totals(const SeedResult& result);

@@ -173,9 +173,9 @@ TEST(SeedTool, HelpGivesUnitsAndBadInputExitsWithTwo) {
 }
 
 TEST(SeedStage, ParsesPoints) {
-  EXPECT_EQ(parse_point("1e-3, -2,3.5", "--p"), (std::vector<double>{1e-3, -2.0, 3.5}));
-  EXPECT_TRUE(parse_point("", "--p").empty());
-  EXPECT_THROW(parse_point("1,2", "--p"), InputError);
-  EXPECT_THROW(parse_point("1,2,x", "--p"), InputError);
-  EXPECT_THROW(parse_point("1,2,3,4", "--p"), InputError);
+  EXPECT_EQ(parse_optional_point("1e-3, -2,3.5", "--p"), (std::vector<double>{1e-3, -2.0, 3.5}));
+  EXPECT_TRUE(parse_optional_point("", "--p").empty());
+  EXPECT_THROW(parse_optional_point("1,2", "--p"), InputError);
+  EXPECT_THROW(parse_optional_point("1,2,x", "--p"), InputError);
+  EXPECT_THROW(parse_optional_point("1,2,3,4", "--p"), InputError);
 }

@@ -80,11 +80,11 @@ int main(int argc, char** argv) {
     if (threshold_opt->count() > 0) o.threshold_C = threshold_C;
     if (temperature_opt->count() > 0) o.temperature_C = temperature_C;
     o.couple_to_fe = !no_coupling;
-    using solidus::seeding::parse_point;
-    o.box_lower = parse_point(box_lower_text, "--box-lower");
-    o.box_upper = parse_point(box_upper_text, "--box-upper");
-    o.cylinder_base = parse_point(cyl_base_text, "--cylinder-base");
-    o.cylinder_axis = parse_point(cyl_axis_text, "--cylinder-axis");
+    using solidus::seeding::parse_optional_point;
+    o.box_lower = parse_optional_point(box_lower_text, "--box-lower");
+    o.box_upper = parse_optional_point(box_upper_text, "--box-upper");
+    o.cylinder_base = parse_optional_point(cyl_base_text, "--cylinder-base");
+    o.cylinder_axis = parse_optional_point(cyl_axis_text, "--cylinder-axis");
     // The stage reports its counts and the mass/enthalpy balance through ctx.progress.
     solidus::seeding::run_seed_stage(o, ctx);
   };
