@@ -1,0 +1,36 @@
+# Remakes the charts in docs/figures/ (and the numbers behind them) from runs.
+#
+#   make -f pipelines/charts.mk            # all charts
+#   make -f pipelines/charts.mk dam-break  # the SPH dam break against Martin & Moyce / Koshizuka & Oka
+#
+# The dam-break sweep runs three resolutions (a/20, a/40, a/60: about 10 s, 2 min and 9 min on a
+# loaded 2-core machine); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
+SHELL := bash
+.SHELLFLAGS := -eu -o pipefail -c
+MAKEFLAGS += --no-builtin-rules --no-builtin-variables
+.SUFFIXES:
+.DELETE_ON_ERROR:
+.SECONDARY:
+
+TOP  := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
+BIN  := $(TOP)/build/tools
+FIG  := $(TOP)/docs/figures
+RUNS ?= $(TOP)/runs
+PY   := /usr/bin/python3  # Debian's, with python3-h5py and python3-matplotlib
+export OMP_WAIT_POLICY ?= passive
+
+.PHONY: all dam-break heating
+all: dam-break heating
+
+dam-break: $(FIG)/dam_break_front.png
+$(FIG)/dam_break_front.png: $(TOP)/cases/dam-break/front_vs_resolution.py $(TOP)/cases/dam-break/dam-break-2d.ini \
+                            $(BIN)/solidus-sph/solidus-sph
+	$(PY) $(TOP)/cases/dam-break/front_vs_resolution.py --tool $(BIN)/solidus-sph/solidus-sph \
+	  --out $(RUNS)/dam-break --figures $(FIG)
+
+heating: $(FIG)/heating_gleeble_c45.png
+$(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 $(TOP)/cases/gleeble-c45/plot.py
+	$(PY) $(TOP)/cases/gleeble-c45/plot.py $< $@
+
+$(RUNS)/gleeble-c45/heat.h5:
+	$(MAKE) -f $(TOP)/pipelines/gleeble-c45.mk OUT=$(RUNS)/gleeble-c45 heat
