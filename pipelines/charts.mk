@@ -5,19 +5,11 @@
 #
 # The dam-break sweep runs three resolutions (a/20, a/40, a/60: about 10 s, 2 min and 9 min on a
 # loaded 2-core machine); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
-SHELL := bash
-.SHELLFLAGS := -eu -o pipefail -c
-MAKEFLAGS += --no-builtin-rules --no-builtin-variables
-.SUFFIXES:
-.DELETE_ON_ERROR:
-.SECONDARY:
+include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 
-TOP  := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
-BIN  := $(TOP)/build/tools
 FIG  := $(TOP)/docs/figures
 RUNS ?= $(TOP)/runs
 PY   := /usr/bin/python3  # Debian's, with python3-h5py and python3-matplotlib
-export OMP_WAIT_POLICY ?= passive
 
 .PHONY: all dam-break heating
 all: dam-break heating

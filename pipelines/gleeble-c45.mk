@@ -9,19 +9,11 @@
 # editing one stage's parameters re-runs that stage and what follows, nothing before it.
 # Today the chain is mesh -> heat -> seed; SPH solidification and pore extraction of this scene
 # join it with the hybrid FE-SPH stage (see docs/).
-SHELL := bash
-.SHELLFLAGS := -eu -o pipefail -c
-MAKEFLAGS += --no-builtin-rules --no-builtin-variables
-.SUFFIXES:
-.DELETE_ON_ERROR:
-.SECONDARY:
+include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 
-TOP  := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
-BIN  := $(TOP)/build/tools
 CASE := $(TOP)/cases/gleeble-c45
 OUT  ?= $(TOP)/runs/gleeble-c45
 MATERIAL := $(TOP)/cases/materials/c45.csv
-export OMP_WAIT_POLICY ?= passive  # see docs/sph.md: libgomp's spinning starves a shared 2-core machine
 
 MESH := $(BIN)/solidus-mesh/solidus-mesh
 HEAT := $(BIN)/solidus-heat/solidus-heat
