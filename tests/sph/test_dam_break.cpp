@@ -8,8 +8,9 @@
 // T >= 2.3, and Koshizuka & Oka by up to +16 % (the two experiments differ from each other by
 // up to 6 %). The lead grows with resolution and converges (mean error against Martin & Moyce
 // 4.3, 7.7, 9.2, 10.0, 11.3 % at a/20, a/40, a/60, a/80, a/120): the resolved inviscid flow
-// leads the experiments, whose gate was not removed instantly (REFERENCE-DATA.md);
-// docs/sph.md has the figures. The strict comparison is kept below, disabled (run it with
+// leads the experiments, whose gate was not removed instantly (REFERENCE-DATA.md). PySPH's
+// WCSPH scheme on the same particles leads them by 1.4-2.1 points more (a/40, a/80:
+// cases/dam-break/cross_check.py); docs/sph.md has the figures. The strict comparison is kept below, disabled (run it with
 // --gtest_also_run_disabled_tests), rather than loosened until it passes.
 #include <gtest/gtest.h>
 
