@@ -60,4 +60,16 @@ PotentialSolution ElectricPotential::solve(const std::vector<double>& sigma) {
   return s;
 }
 
+ElectricPotential::Carry ElectricPotential::carry() const {
+  return Carry{cholesky_.carry(), std::vector<double>(previous_.data(), previous_.data() + previous_.size())};
+}
+
+void ElectricPotential::restore(const Carry& c) {
+  if (!c.previous.empty() && c.previous.size() != mesh_.node_count())
+    throw RunError("electric potential: the carried solution has " + std::to_string(c.previous.size()) +
+                   " values, the mesh " + std::to_string(mesh_.node_count()) + " nodes");
+  previous_ = Eigen::Map<const Eigen::VectorXd>(c.previous.data(), static_cast<Eigen::Index>(c.previous.size()));
+  cholesky_.restore(matrix_.matrix(), c.factor, "electric potential");
+}
+
 }  // namespace solidus::fem

@@ -34,6 +34,15 @@ class ElectricPotential {
   long factorizations() const { return cholesky_.factorizations(); }
   long cg_iterations() const { return cholesky_.cg_iterations(); }
 
+  // What one solve carries to the next (resume): the preconditioner and the last solution,
+  // which starts the next CG.
+  struct Carry {
+    SparseCholesky::Carry factor;
+    std::vector<double> previous;  // V, for 1 V; empty before the first solve
+  };
+  Carry carry() const;
+  void restore(const Carry& c);
+
  private:
   const mesh::TetMesh& mesh_;
   const TetGeometry& geometry_;

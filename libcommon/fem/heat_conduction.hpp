@@ -64,6 +64,9 @@ class HeatConduction {
   long factorizations() const { return cholesky_.factorizations(); }
   long cg_iterations() const { return cholesky_.cg_iterations(); }
   const NonlinearSettings& settings() const { return settings_; }
+  // The linear solver's preconditioner carried between steps (resume).
+  SparseCholesky::Carry carry() const { return cholesky_.carry(); }
+  void restore(const SparseCholesky::Carry& c) { cholesky_.restore(jacobian_.matrix(), c, "heat conduction"); }
 
  private:
   // r += weight * (K(T) T + B(T)).

@@ -60,6 +60,9 @@ HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials:
   control_probe_ = locate_probe(mesh, "control", s_.control_point, s_.probe_tolerance);
   for (const auto& [name, x] : s_.probes) probes_.push_back(locate_probe(mesh, name, x, s_.probe_tolerance));
 
+  if (s_.max_steps < 0) throw InputError("--max-steps must not be negative");
+  dt_nominal_ = s_.dt;
+  next_snapshot_ = s_.snapshot_interval;
   t_.assign(mesh.node_count(), s_.initial_temperature);
   enthalpy0_ = conduction_.enthalpy(t_);
   for (std::size_t l = 0; l < losses_.size(); ++l) {
@@ -134,7 +137,6 @@ void HeatingSimulation::record(const HeatingRow& row, const StepReport& rep) {
 
 void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_snapshot, Progress* progress) {
   const double end = programme_ ? programme_->end_time() : s_.end_time;
-  double next_snapshot = time_ + s_.snapshot_interval;
   if (on_snapshot && step_ == 0) on_snapshot(snapshot());
   if (step_ == 0) {
     HeatingRow row;
@@ -143,10 +145,10 @@ void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_s
     row.error = row.setpoint - row.control_temperature;
     record(row, StepReport{true, 0, 0.0, 0.0, 0.0, std::vector<double>(losses_.size(), 0.0), 0.0, 0.0});
   }
-  double dt_nominal = s_.dt;
+  double& dt_nominal = dt_nominal_;
   const double eps = 1e-9 * std::max(1.0, end);
   std::vector<double> t_new;
-  while (time_ < end - eps) {
+  while (time_ < end - eps && (s_.max_steps == 0 || step_ < s_.max_steps)) {
     // Land on segment boundaries and the end; avoid a sliver step just before one.
     const double boundary = programme_ ? programme_->next_boundary(time_) : end;
     double dt = std::min(dt_nominal, boundary - time_);
@@ -194,9 +196,11 @@ void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_s
       rep = conduction_.step(t_, t_new, source, dt);
       newton_iterations_ += rep.iterations;
       if (rep.converged) break;
-      if (dt * 0.5 < s_.dt_min)
+      if (dt * 0.5 < s_.dt_min) {
+        pid_ = saved;  // the state stays that of the last completed step
         throw RunError("heat conduction did not converge at t = " + std::to_string(time_) + " s even with dt = " +
                        std::to_string(dt) + " s (last update " + std::to_string(rep.last_update_K) + " K)");
+      }
       dt *= 0.5;
       dt_nominal = dt;
       pid_ = saved;
@@ -224,9 +228,10 @@ void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_s
                     row.error, row.power);
       progress->report(line, time_ >= end - eps);
     }
-    if (on_snapshot && (time_ >= next_snapshot - eps || time_ >= end - eps)) {
-      on_snapshot(snapshot());
-      while (next_snapshot <= time_ + eps) next_snapshot += s_.snapshot_interval;
+    const bool last = time_ >= end - eps || step_ == s_.max_steps;
+    if (time_ >= next_snapshot_ - eps || last) {
+      while (next_snapshot_ <= time_ + eps) next_snapshot_ += s_.snapshot_interval;
+      if (on_snapshot) on_snapshot(snapshot());
     }
   }
 }
@@ -236,16 +241,86 @@ io::SolverState HeatingSimulation::state() const {
   st.reals["temperature"] = t_;
   st.reals["time"] = {time_};
   st.reals["dt"] = {dt_};
+  st.reals["dt_nominal"] = {dt_nominal_};
+  st.reals["next_snapshot_time"] = {next_snapshot_};
   st.reals["pid"] = {pid_.integral(), pid_.last_measurement(), pid_.primed() ? 1.0 : 0.0};
   st.reals["energy"] = {enthalpy0_, joule_, fixed_out_};
   st.reals["loss_totals"] = loss_total_;
+  st.reals["joule_power_density"] = last_power_density_;
+  st.reals["electric_potential"] = last_potential_;
+  // The preconditioners (the matrices last factorised) and the potential's CG start: without
+  // them a resumed run would take other CG iterates and differ in the last bits.
+  const SparseCholesky::Carry heat = conduction_.carry();
+  const ElectricPotential::Carry pot = potential_.carry();
+  st.reals["conduction_factorised_matrix"] = heat.factorised_values;
+  st.reals["potential_factorised_matrix"] = pot.factor.factorised_values;
+  st.reals["potential_previous_solution"] = pot.previous;
   st.integers["step"] = {step_};
+  st.integers["newton_iterations"] = {newton_iterations_};
+  st.integers["factorisation_stale"] = {heat.stale ? 1 : 0, pot.factor.stale ? 1 : 0};
   st.text["loss_tags"] = [&] {
     std::string s;
     for (const auto& t : loss_tags_) s += (s.empty() ? "" : ",") + t;
     return s;
   }();
   return st;
+}
+
+namespace {
+const std::vector<double>& take(const io::SolverState& st, const std::string& name, std::size_t size,
+                                const std::string& what) {
+  auto it = st.reals.find(name);
+  if (it == st.reals.end()) throw InputError(what + ": /state/heat has no '" + name + "' (not a solidus-heat state)");
+  if (size != 0 && it->second.size() != size)
+    throw InputError(what + ": /state/heat/" + name + " holds " + std::to_string(it->second.size()) +
+                     " values, expected " + std::to_string(size) + " (resume with the same mesh and options)");
+  return it->second;
+}
+std::int64_t take_integer(const io::SolverState& st, const std::string& name, std::size_t index,
+                          const std::string& what) {
+  auto it = st.integers.find(name);
+  if (it == st.integers.end() || it->second.size() <= index)
+    throw InputError(what + ": /state/heat has no '" + name + "' (not a solidus-heat state)");
+  return it->second[index];
+}
+// The rows of `old` up to time `end` (inclusive), into `series` (whose columns must match).
+void keep_rows_until(const io::Series& old, double end, io::Series& series, const std::string& what) {
+  if (old.names != series.names)
+    throw InputError(what + ": its series columns differ from this run's (resume with the same options)");
+  const auto& time = old.column("time");
+  for (std::size_t c = 0; c < series.columns.size(); ++c) series.columns[c].clear();
+  for (std::size_t row = 0; row < old.rows() && time[row] <= end; ++row)
+    for (std::size_t c = 0; c < old.names.size(); ++c) series.columns[c].push_back(old.columns[c][row]);
+}
+}  // namespace
+
+void HeatingSimulation::restore(const io::SolverState& st, const io::Series& probes, const io::Series& energy,
+                                const io::Series& control, const std::string& what) {
+  const std::size_t nodes = mesh_.node_count();
+  std::string tags;
+  for (const auto& t : loss_tags_) tags += (tags.empty() ? "" : ",") + t;
+  if (auto it = st.text.find("loss_tags"); it == st.text.end() || it->second != tags)
+    throw InputError(what + ": /state/heat was written with other loss tags (resume with the same options)");
+  t_ = take(st, "temperature", nodes, what);
+  time_ = take(st, "time", 1, what)[0];
+  dt_ = take(st, "dt", 1, what)[0];
+  dt_nominal_ = take(st, "dt_nominal", 1, what)[0];
+  next_snapshot_ = take(st, "next_snapshot_time", 1, what)[0];
+  const auto& pid = take(st, "pid", 3, what);
+  pid_.restore(pid[0], pid[1], pid[2] != 0.0);
+  const auto& energy_totals = take(st, "energy", 3, what);
+  enthalpy0_ = energy_totals[0], joule_ = energy_totals[1], fixed_out_ = energy_totals[2];
+  loss_total_ = take(st, "loss_totals", loss_tags_.size(), what);
+  last_power_density_ = take(st, "joule_power_density", mesh_.tet_count(), what);
+  last_potential_ = take(st, "electric_potential", nodes, what);
+  step_ = take_integer(st, "step", 0, what);
+  newton_iterations_ = long(take_integer(st, "newton_iterations", 0, what));
+  conduction_.restore({take(st, "conduction_factorised_matrix", 0, what), take_integer(st, "factorisation_stale", 0, what) != 0});
+  potential_.restore({{take(st, "potential_factorised_matrix", 0, what), take_integer(st, "factorisation_stale", 1, what) != 0},
+                      take(st, "potential_previous_solution", 0, what)});
+  keep_rows_until(probes, time_, probes_series_, what + " /series/probes");
+  keep_rows_until(energy, time_, energy_series_, what + " /series/energy");
+  keep_rows_until(control, time_, control_series_, what + " /series/control");
 }
 
 double HeatingSimulation::max_tracking_error(double settle) const {

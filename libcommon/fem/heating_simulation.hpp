@@ -53,6 +53,7 @@ struct HeatingSettings {
   Eigen::Vector3d control_point{0.005, 0.0, 0.0625};  // m
   std::vector<std::pair<std::string, Eigen::Vector3d>> probes;
   double snapshot_interval = 10.0;  // s; the first and last states are always kept
+  std::int64_t max_steps = 0;       // stop after this step (0: at the end); the last state is kept
   double probe_tolerance = 2e-4;    // m: how far outside the faceted mesh a probe may lie
 };
 
@@ -70,7 +71,9 @@ class HeatingSimulation {
   HeatingSimulation(const mesh::TetMesh& mesh, const materials::Material& material,
                     const materials::EnthalpyRelation& enthalpy, HeatingSettings settings);
 
-  // Runs to the end; on_snapshot is called with each kept state (first, every interval, last).
+  // Runs to the end (or to max_steps); on_snapshot is called with each kept state (first,
+  // every interval, last). A step that does not converge even at dt_min throws RunError and
+  // leaves the simulation at the last completed step (state() then resumes from it).
   void run(const std::function<void(const io::Snapshot&)>& on_snapshot, Progress* progress = nullptr);
 
   const std::vector<double>& temperature() const { return t_; }
@@ -81,7 +84,14 @@ class HeatingSimulation {
   const io::Series& control_series() const { return control_series_; }
   const std::vector<Probe>& probes() const { return probes_; }
   const Probe& control_probe() const { return control_probe_; }
+  // Everything the run carries from one step to the next, for a bit-exact resume: fields,
+  // clocks, controller, energy accumulators and the linear solvers' preconditioners.
   io::SolverState state() const;
+  // Continues from a state() of a run with the same mesh and settings, and from that run's
+  // series (rows after the state's time are dropped). InputError, naming `what`, if the state
+  // does not fit.
+  void restore(const io::SolverState& state, const io::Series& probes, const io::Series& energy,
+               const io::Series& control, const std::string& what);
   long factorizations() const;
   long cg_iterations() const;
   long newton_iterations() const { return newton_iterations_; }
@@ -108,6 +118,8 @@ class HeatingSimulation {
 
   std::vector<double> t_;
   double time_ = 0.0, dt_ = 0.0;
+  double dt_nominal_ = 0.0;     // s: the step to try next (halved by a cut, recovers by 1.5x)
+  double next_snapshot_ = 0.0;  // s
   std::int64_t step_ = 0;
   long newton_iterations_ = 0;
   double enthalpy0_ = 0.0, joule_ = 0.0, fixed_out_ = 0.0;

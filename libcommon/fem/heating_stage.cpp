@@ -5,6 +5,7 @@
 #include <sstream>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 
 #include "cli/tool.hpp"
 #include "core/error.hpp"
@@ -57,7 +58,8 @@ HeatingSettings heating_settings(const HeatStageOptions& o) {
 }
 
 void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
-  const HeatingSettings settings = heating_settings(o);
+  HeatingSettings settings = heating_settings(o);
+  settings.max_steps = o.max_steps;
   const io::CheckpointReader in(o.input, {io::Stage::mesh});
   const mesh::TetMesh mesh = in.read_mesh();
   const materials::Material material = materials::load_material(o.material);
@@ -66,16 +68,46 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
   HeatingSimulation sim(mesh, material, *relation, settings);
   io::Header header;
   header.stage = io::Stage::heat;
-  header.tool = ctx.tool;
+  header.tool = ctx.tool.empty() ? "solidus-heat" : ctx.tool;
   header.config = ctx.config;
   header.inputs = {o.input};
-  io::CheckpointWriter out(o.output, header);
-  out.write_mesh(mesh);
-  sim.run([&](const io::Snapshot& s) { out.write_snapshot(s); }, ctx.progress);
-  out.write_series("probes", sim.probe_series());
-  out.write_series("energy", sim.energy_series());
-  out.write_series("control", sim.control_series());
-  out.write_state("heat", sim.state());
+  std::unique_ptr<io::CheckpointWriter> out;
+  if (!o.resume.empty()) {
+    const io::CheckpointReader r(o.resume, {io::Stage::heat});
+    if (!r.has_state("heat")) throw InputError(o.resume.string() + ": no /state/heat to resume from");
+    sim.restore(r.read_state("heat"), r.read_series("probes"), r.read_series("energy"), r.read_series("control"),
+                o.resume.string());
+    out = io::CheckpointWriter::append(o.resume, o.output, header);
+  } else {
+    out = std::make_unique<io::CheckpointWriter>(o.output, header);
+    out->write_mesh(mesh);
+  }
+  auto write_series_and_state = [&]() {
+    out->write_series("probes", sim.probe_series());
+    out->write_series("energy", sim.energy_series());
+    out->write_series("control", sim.control_series());
+    out->write_state("heat", sim.state());
+  };
+  std::int64_t last_snapshot_step = sim.step_count();
+  try {
+    sim.run(
+        [&](const io::Snapshot& s) {
+          out->write_snapshot(s);
+          write_series_and_state();
+          out->flush();  // a killed run's temporary file then holds every snapshot so far
+          last_snapshot_step = s.step;
+        },
+        ctx.progress);
+  } catch (const RunError& e) {
+    // Keep what was computed: the snapshots so far and the state of the last completed step
+    // (a resume with, say, a smaller --dt-min goes on from there).
+    write_series_and_state();
+    out->set_status(std::string("stopped: ") + e.what() + " at step " + std::to_string(sim.step_count() + 1));
+    out->commit();
+    throw RunError(std::string(e.what()) + "; " + o.output.string() + " keeps the snapshots up to step " +
+                   std::to_string(last_snapshot_step) + " and the state of step " + std::to_string(sim.step_count()));
+  }
+  write_series_and_state();
 
   // Summary on stderr (the checkpoint holds everything).
   const auto& e = sim.energy_series();
@@ -90,7 +122,7 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
                   joule > 0 ? std::abs(balance) / joule : 0.0, sim.max_tracking_error(1.0));
     ctx.progress->report(line, true);
   }
-  out.commit();
+  out->commit();
 }
 
 }  // namespace solidus::fem

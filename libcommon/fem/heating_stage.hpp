@@ -2,7 +2,11 @@
 // The solidus-heat stage as a library function (GDAL style): reads a Stage::mesh checkpoint
 // and a material file, runs the resistance-heating simulation and writes a Stage::heat
 // checkpoint: the mesh, nodal temperature / liquid fraction / potential and element Joule
-// density snapshots, series "probes", "energy", "control", and the resume state /state/heat.
+// density snapshots, series "probes", "energy", "control", and the resume state /state/heat
+// (written with each snapshot). A step that does not converge stops the run: the checkpoint
+// is committed with its snapshots so far, status "stopped: ...", and the state of the last
+// completed step. --resume continues a run from its /state/heat.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,6 +18,8 @@ namespace solidus::fem {
 
 struct HeatStageOptions {
   std::filesystem::path input, output, material;
+  std::filesystem::path resume;  // a heat checkpoint to continue (same options)
+  std::int64_t max_steps = 0;    // stop after this step (0: at the programme's end)
   std::string enthalpy_model = "tabulated";
   double initial_C = 20.0;
   std::string programme = "ramp 20 1350; ramp 1 1430; hold 30";

@@ -1,5 +1,6 @@
 #include "fem/sparse_cholesky.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -17,6 +18,23 @@ void SparseCholesky::factorize(const SparseMatrix& a, const char* what) {
   if (solver_->info() != Eigen::Success)
     throw RunError(std::string(what) + ": matrix is not positive definite (CHOLMOD factorisation failed)");
   ++factorizations_;
+  factorised_values_.assign(a.valuePtr(), a.valuePtr() + a.nonZeros());
+}
+
+SparseCholesky::Carry SparseCholesky::carry() const { return Carry{factorised_values_, stale_}; }
+
+void SparseCholesky::restore(const SparseMatrix& pattern, const Carry& carry, const char* what) {
+  stale_ = carry.stale;
+  if (carry.factorised_values.empty()) {
+    stale_ = true;  // nothing factorised yet: the next solve factorises
+    return;
+  }
+  if (carry.factorised_values.size() != std::size_t(pattern.nonZeros()))
+    throw RunError(std::string(what) + ": the carried factorisation has " + std::to_string(carry.factorised_values.size()) +
+                   " values, the matrix " + std::to_string(pattern.nonZeros()));
+  SparseMatrix a = pattern;
+  std::copy(carry.factorised_values.begin(), carry.factorised_values.end(), a.valuePtr());
+  factorize(a, what);
 }
 
 bool SparseCholesky::pcg(const SparseMatrix& a, const Eigen::VectorXd& b, double rtol, Eigen::VectorXd& x) {

@@ -11,6 +11,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Core>
 #include <memory>
+#include <vector>
 
 #include "fem/nodal_matrix.hpp"
 
@@ -28,6 +29,18 @@ class SparseCholesky {
   long factorizations() const { return factorizations_; }
   long cg_iterations() const { return cg_iterations_; }
 
+  // The preconditioner carried from one solve to the next, for a bit-exact resume: the
+  // values of the matrix last factorised (empty before the first factorisation; same pattern
+  // as the matrices solved) and whether the next solve factorises first.
+  struct Carry {
+    std::vector<double> factorised_values;
+    bool stale = true;
+  };
+  Carry carry() const;
+  // Re-creates the factor of `pattern` with the carried values (a refactorisation gives
+  // the same factor bit for bit). RunError if the values do not fit the pattern.
+  void restore(const SparseMatrix& pattern, const Carry& carry, const char* what);
+
  private:
   void factorize(const SparseMatrix& a, const char* what);
   // PCG from x (on entry); returns true when converged within max_cg_ iterations.
@@ -35,6 +48,7 @@ class SparseCholesky {
   std::unique_ptr<Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower>> solver_;
   int refactor_after_, max_cg_;
   bool stale_ = true;
+  std::vector<double> factorised_values_;
   long factorizations_ = 0, cg_iterations_ = 0;
 };
 

@@ -37,4 +37,11 @@ inline int run_command(const std::string& cmd, std::string* output = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// h5diff of one object (group or dataset) in two files: 0 when equal, 1 when they differ
+// (the differences in *output).
+inline int h5diff(const std::filesystem::path& a, const std::filesystem::path& b, const std::string& object,
+                  std::string* output = nullptr) {
+  return run_command("h5diff " + a.string() + " " + b.string() + " " + object + " " + object, output);
+}
+
 }  // namespace solidus::test

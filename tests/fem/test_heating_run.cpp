@@ -86,3 +86,74 @@ TEST(HeatTool, MeshThenHeatThroughCheckpoints) {
   EXPECT_NE(out.find("nowhere"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.h5"));
 }
+
+namespace {
+// The command line of a short heat run on `mesh` (ramp to 300 degC in 5.6 s, hold 2 s;
+// dt 0.2 s, a snapshot every second) with `extra` options.
+std::string heat_command(const std::filesystem::path& mesh, const std::filesystem::path& out, const std::string& extra) {
+  return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + out.string() + " --material " +
+         SOLIDUS_C45_FILE + " --programme 'ramp 50 300; hold 2' --snapshot-interval 1 " + extra;
+}
+}  // namespace
+
+// A run stopped at step 15 (t = 3 s, a snapshot) and resumed equals the uninterrupted run bit
+// for bit: snapshots, series and the state, whose carried preconditioners make the CG iterates
+// of the resumed run the same (without them the snapshots differ in the last bits).
+TEST(HeatTool, ResumeEqualsUninterruptedRun) {
+  test::TempDir dir;
+  std::string out;
+  const auto mesh = dir / "mesh.h5";
+  ASSERT_EQ(test::run_command(std::string(SOLIDUS_MESH_EXE) + " -q -o " + mesh.string() + " --element-size 0.0025", &out), 0)
+      << out;
+  ASSERT_EQ(test::run_command(heat_command(mesh, dir / "whole.h5", ""), &out), 0) << out;
+  ASSERT_EQ(test::run_command(heat_command(mesh, dir / "part.h5", "--max-steps 15"), &out), 0) << out;
+  {
+    io::CheckpointReader part(dir / "part.h5", {io::Stage::heat});
+    ASSERT_EQ(part.steps().back().step, 15);
+    ASSERT_EQ(part.read_state("heat").integers.at("step").front(), 15);
+  }
+  ASSERT_EQ(test::run_command(heat_command(mesh, dir / "resumed.h5", "--resume " + (dir / "part.h5").string()), &out), 0)
+      << out;
+  for (const char* object : {"/data", "/series", "/state"})
+    EXPECT_EQ(test::h5diff(dir / "whole.h5", dir / "resumed.h5", object, &out), 0) << object << ": " << out;
+  io::CheckpointReader whole(dir / "whole.h5", {io::Stage::heat});
+  EXPECT_EQ(whole.steps().size(), 9u);  // t = 0, 1, ..., 7 s and the end, 7.6 s
+  // A state that does not fit the options: one line naming the file, exit 2.
+  const auto fine = dir / "fine.h5";
+  ASSERT_EQ(test::run_command(std::string(SOLIDUS_MESH_EXE) + " -q -o " + fine.string() + " --element-size 0.002", &out), 0)
+      << out;
+  EXPECT_EQ(test::run_command(heat_command(fine, dir / "bad.h5", "--resume " + (dir / "part.h5").string()), &out), 2) << out;
+  EXPECT_NE(out.find("part.h5: /state/heat/temperature"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.h5"));
+}
+
+// A step that does not converge even at --dt-min stops the run with exit 1 and one line; the
+// output is kept, marked stopped, with its snapshots so far and the state of the last completed
+// step, from which a resume with workable settings finishes the run.
+TEST(HeatTool, NonConvergenceKeepsTheCheckpointForAResume) {
+  test::TempDir dir;
+  std::string out;
+  const auto mesh = dir / "mesh.h5";
+  ASSERT_EQ(test::run_command(std::string(SOLIDUS_MESH_EXE) + " -q -o " + mesh.string() + " --element-size 0.0025", &out), 0)
+      << out;
+  // Two Newton iterations cannot reach 1e-9 K.
+  EXPECT_EQ(test::run_command(heat_command(mesh, dir / "stopped.h5",
+                                           "--newton-max-iterations 2 --newton-tolerance-K 1e-9 --dt-min 0.1"),
+                              &out),
+            1)
+      << out;
+  EXPECT_NE(out.find("did not converge"), std::string::npos) << out;
+  EXPECT_NE(out.find("stopped.h5 keeps the snapshots up to step 0"), std::string::npos) << out;
+  {
+    io::CheckpointReader r(dir / "stopped.h5", {io::Stage::heat});
+    EXPECT_EQ(r.status().rfind("stopped: heat conduction did not converge", 0), 0u) << r.status();
+    ASSERT_EQ(r.steps().size(), 1u);
+    EXPECT_TRUE(r.has_state("heat"));
+  }
+  ASSERT_EQ(test::run_command(heat_command(mesh, dir / "finished.h5", "--resume " + (dir / "stopped.h5").string()), &out), 0)
+      << out;
+  io::CheckpointReader r(dir / "finished.h5", {io::Stage::heat});
+  EXPECT_EQ(r.status(), "complete");
+  EXPECT_NEAR(r.steps().back().time, 7.6, 1e-9);
+  EXPECT_NEAR(r.read_series("control").column("setpoint").back(), units::celsius_to_kelvin(300.0), 1e-9);
+}

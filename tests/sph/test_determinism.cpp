@@ -24,10 +24,6 @@ SphOptions small_dam(const std::filesystem::path& out) {
   o.reorder_every = 7;  // reorders inside the interrupted span too
   return o;
 }
-int h5diff(const std::filesystem::path& a, const std::filesystem::path& b, const std::string& object,
-           std::string* out) {
-  return solidus::test::run_command("h5diff " + a.string() + " " + b.string() + " " + object + " " + object, out);
-}
 }  // namespace
 
 TEST(SphDeterminism, OneAndTwoThreadsGiveEqualFiles) {
@@ -40,7 +36,7 @@ TEST(SphDeterminism, OneAndTwoThreadsGiveEqualFiles) {
   }
   for (const char* object : {"/data", "/series/run", "/state"}) {
     std::string out;
-    EXPECT_EQ(h5diff(dir / "t1.h5", dir / "t2.h5", object, &out), 0) << object << ": " << out;
+    EXPECT_EQ(solidus::test::h5diff(dir / "t1.h5", dir / "t2.h5", object, &out), 0) << object << ": " << out;
   }
 }
 
@@ -63,7 +59,7 @@ void expect_resume_equals_whole(const std::string& pair_loop) {
   EXPECT_EQ(s.final_step, 300);
   for (const char* object : {"/data", "/series/run", "/state"}) {
     std::string out;
-    EXPECT_EQ(h5diff(dir / "whole.h5", dir / "part.h5", object, &out), 0) << object << ": " << out;
+    EXPECT_EQ(solidus::test::h5diff(dir / "whole.h5", dir / "part.h5", object, &out), 0) << object << ": " << out;
   }
 }
 

@@ -14,13 +14,22 @@ int main(int argc, char** argv) {
        "Transient nonlinear heat conduction with Joule heating on a tetrahedral mesh (seed Eq. 11, "
        "latent heat through the enthalpy). A PID controller sets the power so that the control "
        "thermocouple follows the programme. Writes a heat checkpoint with temperature snapshots, "
-       "probe, energy-balance and control series."},
+       "probe, energy-balance and control series, and the state for --resume. A step that does not converge "
+       "stops the run (exit 1), keeping its snapshots and last state."},
       [&](CLI::App& app) {
         using solidus::cli::non_negative;
         using solidus::cli::positive;
         app.add_option("-i,--input", o.input, "Input mesh checkpoint (stage mesh)")->required();
         app.add_option("-o,--output", o.output, "Output heat checkpoint (.h5)")->required();
         app.add_option("--material", o.material, "Material file (docs/materials.md)")->required();
+        app.add_option("--resume", o.resume,
+                       "Continue the run stored in this heat checkpoint from its /state/heat (written with "
+                       "each snapshot; same options, a longer --programme or a larger --max-steps); the output "
+                       "then holds the whole run, bitwise as an uninterrupted run would")
+            ->check(CLI::ExistingFile);
+        app.add_option("--max-steps", o.max_steps,
+                       "Stop at this step number [1] (0: at the programme's end); the last state is kept")
+            ->capture_default_str()->check(CLI::NonNegativeNumber);
         app.add_option("--enthalpy-model", o.enthalpy_model,
                        "seed (Eqs. 9-10, constant c_p,s / c_p,l) | tabulated (integrated c_p table)")
             ->capture_default_str()->check(CLI::IsMember({"seed", "tabulated"}));
