@@ -351,6 +351,13 @@ std::string CheckpointReader::source_revision() const { return file_.attr_string
 std::string CheckpointReader::config() const { return file_.attr_string("/", "config"); }
 std::string CheckpointReader::status() const { return file_.attr_string("/", "status"); }
 
+void CheckpointReader::require_complete() const {
+  const std::string s = status();
+  if (s != "complete")
+    throw InputError(file_.path().string() + ": status '" + s + "', expected a complete " + to_string(stage_) +
+                     " checkpoint (the run that wrote it did not finish; --resume it, or run it again)");
+}
+
 std::vector<ProvenanceEntry> CheckpointReader::provenance() const {
   std::vector<ProvenanceEntry> out;
   if (!file_.exists("/provenance/sha256")) return out;

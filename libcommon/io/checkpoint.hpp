@@ -145,6 +145,10 @@ class CheckpointReader {
   std::string source_revision() const;
   std::string config() const;
   std::string status() const;
+  // InputError unless the status is "complete": a stage's input must be a finished run, not
+  // one that stopped itself ("stopped: ...") or a temporary file ("incomplete"). A resume
+  // reads such files; the next stage does not.
+  void require_complete() const;
   std::vector<ProvenanceEntry> provenance() const;
 
   bool has_mesh() const;

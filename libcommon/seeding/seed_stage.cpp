@@ -92,6 +92,7 @@ SeedStageSummary run_seed_stage(const SeedStageOptions& o, const cli::ToolContex
 
   // ---- input: the mesh and the nodal temperature of the chosen snapshot
   const io::CheckpointReader reader(o.input, {io::Stage::heat, io::Stage::mesh});
+  reader.require_complete();
   const mesh::TetMesh mesh = reader.read_mesh();
   io::Snapshot carried;  // the FE state carried forward
   std::vector<double> nodal_t;

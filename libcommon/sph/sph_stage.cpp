@@ -175,6 +175,7 @@ Box box_option(const std::string& text, int dim, const std::string& option) {
 
 ParticleArrays particles_from_seed(const fs::path& input, const std::string& species, double* h) {
   io::CheckpointReader r(input, {io::Stage::seed, io::Stage::sph});
+  r.require_complete();
   const auto set = r.read_particles(-1, species);
   ParticleArrays p;
   const std::size_t n = set.size();

@@ -244,6 +244,34 @@ TEST(Checkpoint, AppendContinuesAnExistingFile) {
   EXPECT_THROW(io::CheckpointWriter::append(file, file, header(io::Stage::heat)), InputError);
 }
 
+// A stage's input must be a finished run: a stopped or temporary checkpoint is refused (a
+// resume still reads it).
+TEST(CheckpointReader, RequireCompleteRefusesAStoppedRun) {
+  TempDir dir;
+  const auto file = dir / "stopped.h5";
+  {
+    io::CheckpointWriter w(file, header(io::Stage::sph));
+    io::Snapshot s;
+    s.particles["steel"] = some_particles(4);
+    w.write_snapshot(s);
+    w.set_status("stopped: density runaway at step 12");
+    w.commit();
+  }
+  io::CheckpointReader r(file);
+  EXPECT_EQ(r.steps().size(), 1u);
+  try {
+    r.require_complete();
+    ADD_FAILURE() << "a stopped checkpoint passed require_complete()";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(file.string() + ": status 'stopped: density runaway at step 12', expected a complete sph"),
+              std::string::npos) << msg;
+  }
+  const auto done = dir / "done.h5";
+  write_full(done);
+  EXPECT_NO_THROW(io::CheckpointReader(done).require_complete());
+}
+
 // ---- validating readers: each failure names the file, the dataset and what was expected.
 
 namespace {

@@ -155,6 +155,7 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
     throw InputError("--summary/--table: would overwrite the input " + o.input.string());
 
   io::CheckpointReader reader(o.input, {io::Stage::seed, io::Stage::sph});
+  reader.require_complete();
   report.step = reader.resolve_step(o.step);
   io::StepInfo info;
   for (const auto& s : reader.steps())
