@@ -69,19 +69,43 @@ PairLoopBuild pair_loop_build_from_string(const std::string& s) {
   return b;
 }
 
+void Movers::build(const CellList& cells, const PairView& all) {
+  // One pass in cell order: the movers keep the order of the cell list, cell by cell.
+  const std::size_t nc = cells.cell_count();
+  start.resize(nc + 1);
+  from.clear();
+  for (std::size_t c = 0; c < nc; ++c) {
+    start[c] = std::uint32_t(from.size());
+    for (std::uint32_t k = cells.start[c]; k < cells.start[c + 1]; ++k)
+      if (all.fluid[k] != 0.0f || all.vx[k] != 0.0f || all.vy[k] != 0.0f || all.vz[k] != 0.0f) from.push_back(k);
+  }
+  start[nc] = std::uint32_t(from.size());
+  const std::size_t m = from.size();
+  view.resize(m);
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::uint32_t k = from[q];
+    view.x[q] = all.x[k], view.y[q] = all.y[k], view.z[q] = all.z[k];
+    view.vx[q] = all.vx[k], view.vy[q] = all.vy[k], view.vz[q] = all.vz[k];
+    view.rho[q] = all.rho[k], view.p_over_rho2[q] = all.p_over_rho2[k], view.mass[q] = all.mass[k];
+    view.sound_speed[q] = all.sound_speed[k], view.fluid[q] = all.fluid[k];
+  }
+}
+
 void compute_flow_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
-                        FlowRates& rates) {
+                        FlowRates& rates, Movers& movers) {
   const PairLoopBuild build = config.build;
   if (!pair_loop_build_supported(build))
     throw InputError("pair loop: the " + to_string(build) + " build does not run on this processor");
   if (view.x.size() < cells.order.size() + PairView::padding)
     throw RunError("pair loop: the particle view holds fewer entries than the cell list needs");
   rates.resize(cells.order.size());
+  movers.build(cells, view);
 #if defined(__x86_64__) && defined(SOLIDUS_SPH_X86_BUILDS)
-  if (build == PairLoopBuild::avx512) return compute_flow_rates_avx512(config, cells, view, rates);
-  if (build == PairLoopBuild::avx2) return compute_flow_rates_avx2(config, cells, view, rates);
+  if (build == PairLoopBuild::avx512) return compute_flow_rates_avx512(config, cells, view, movers, rates);
+  if (build == PairLoopBuild::avx2) return compute_flow_rates_avx2(config, cells, view, movers, rates);
 #endif
-  compute_in_this_build(config, cells, view, rates);
+  compute_in_this_build(config, cells, view, movers, rates);
 }
 
 }  // namespace solidus::sph

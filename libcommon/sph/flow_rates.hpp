@@ -33,6 +33,18 @@ struct PairView {
   void resize(std::size_t n);
 };
 
+/// The particles that move — fluid, or any particle with a nonzero velocity — in cell order,
+/// with a copy of their view: the rows that wall particles at rest gather from. Between two
+/// particles at rest that are not fluid every flow term is exactly zero (v_ij = 0, and density
+/// diffusion only takes fluid neighbours), so skipping those pairs changes no term; in the free
+/// fall's substrate, spread over by the block, they were 32 % of all pairs.
+struct Movers {
+  std::vector<std::uint32_t> from;   // mover q is sorted particle from[q]
+  std::vector<std::uint32_t> start;  // movers of cell c: [start[c], start[c+1])
+  PairView view;
+  void build(const CellList& cells, const PairView& all);
+};
+
 /// Rates in cell order (gravity not included).
 struct FlowRates {
   std::vector<float> ax, ay, az, drho, visc_max;
@@ -73,8 +85,9 @@ struct FlowTermsConfig {
 
 
 /// One evaluation of every particle's rates with the build config.build. `view` and `rates` are
-/// indexed like cells.order. InputError if this processor cannot run that build.
+/// indexed like cells.order; `movers` is rebuilt from them (kept by the caller so that its
+/// arrays are not allocated anew every step). InputError if this processor cannot run that build.
 void compute_flow_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
-                        FlowRates& rates);
+                        FlowRates& rates, Movers& movers);
 
 }  // namespace solidus::sph

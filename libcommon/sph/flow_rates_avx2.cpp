@@ -4,6 +4,6 @@
 #include "sph/flow_rates_impl.hpp"
 
 void solidus::sph::compute_flow_rates_avx2(const FlowTermsConfig& c, const CellList& cells, const PairView& v,
-                                            FlowRates& r) {
-  compute_in_this_build(c, cells, v, r);
+                                            const Movers& mv, FlowRates& r) {
+  compute_in_this_build(c, cells, v, mv, r);
 }

@@ -16,8 +16,8 @@ namespace solidus::sph {
 
 // The entry points of the AVX2 and AVX-512 builds (flow_rates_avx2.cpp, flow_rates_avx512.cpp),
 // called by compute_flow_rates() in flow_rates.cpp.
-void compute_flow_rates_avx2(const FlowTermsConfig&, const CellList&, const PairView&, FlowRates&);
-void compute_flow_rates_avx512(const FlowTermsConfig&, const CellList&, const PairView&, FlowRates&);
+void compute_flow_rates_avx2(const FlowTermsConfig&, const CellList&, const PairView&, const Movers&, FlowRates&);
+void compute_flow_rates_avx512(const FlowTermsConfig&, const CellList&, const PairView&, const Movers&, FlowRates&);
 
 namespace {
 
@@ -32,7 +32,8 @@ using VF = float __attribute__((vector_size(4 * lanes)));
 using VI = std::int32_t __attribute__((vector_size(4 * lanes)));
 
 // Terms of the flow equations for the pair loop. Fluid particles gather continuity, momentum
-// and the optional terms; boundary particles gather continuity only.
+// and the optional terms; boundary particles gather continuity only, and those at rest only
+// from the movers (flow_rates.hpp).
 //
 // A row of cells [b, e) holds about 53 candidates in 3D with cells of side 2h (11 with cells of
 // side h): a vector loop with a scalar remainder would spend much of its time in the remainder.
@@ -46,6 +47,7 @@ struct FlowTerms {
   const Kernel kernel;
   const FlowTermsConfig& cfg;
   const PairView& v;
+  const PairView& movers;
   FlowRates& out;
   const float h, eta2, support2;
   VI lane;  // 0, 1, ..., lanes - 1
@@ -55,32 +57,37 @@ struct FlowTerms {
     VI count{};
   };
 
-  FlowTerms(const FlowTermsConfig& c, const PairView& view, FlowRates& rates)
-      : kernel(c.h), cfg(c), v(view), out(rates), h(float(c.h)), eta2(float(0.01 * c.h * c.h)),
+  FlowTerms(const FlowTermsConfig& c, const PairView& view, const PairView& mover_view, FlowRates& rates)
+      : kernel(c.h), cfg(c), v(view), movers(mover_view), out(rates), h(float(c.h)), eta2(float(0.01 * c.h * c.h)),
         support2(float(4.0 * c.h * c.h)) {
     for (int l = 0; l < lanes; ++l) lane[l] = l;
   }
 
   bool gathers(std::size_t i) const { return v.gathers[i] != 0; }
+  // A wall particle at rest: its terms with every other particle at rest vanish.
+  bool from_subset(std::size_t i) const {
+    return v.fluid[i] == 0.0f && v.vx[i] == 0.0f && v.vy[i] == 0.0f && v.vz[i] == 0.0f;
+  }
   Sums begin(std::size_t) const { return {}; }
 
-  void row(std::size_t i, std::uint32_t b, std::uint32_t e, float xi, float yi, float zi,
+  void row(std::size_t i, std::uint32_t b, std::uint32_t e, float xi, float yi, float zi, bool subset,
            Sums& s) const {
     using simd::load;
-    const float* X = v.x.data();
-    const float* Y = v.y.data();
-    const float* Z = v.z.data();
-    const float* VX = v.vx.data();
-    const float* VY = v.vy.data();
-    const float* VZ = v.vz.data();
-    const float* RHO = v.rho.data();
-    const float* P = v.p_over_rho2.data();
-    const float* M = v.mass.data();
-    const float* C = v.sound_speed.data();
-    const float* FL = v.fluid.data();
-    const float vxi = VX[i], vyi = VY[i], vzi = Dim == 3 ? VZ[i] : 0.0f;
-    const float rhoi = RHO[i], pi_i = P[i], ci = C[i];
-    const bool fluid_i = FL[i] != 0.0f;
+    const PairView& src = subset ? movers : v;  // where the row's particles j are
+    const float* X = src.x.data();
+    const float* Y = src.y.data();
+    const float* Z = src.z.data();
+    const float* VX = src.vx.data();
+    const float* VY = src.vy.data();
+    const float* VZ = src.vz.data();
+    const float* RHO = src.rho.data();
+    const float* P = src.p_over_rho2.data();
+    const float* M = src.mass.data();
+    const float* C = src.sound_speed.data();
+    const float* FL = src.fluid.data();
+    const float vxi = v.vx[i], vyi = v.vy[i], vzi = Dim == 3 ? v.vz[i] : 0.0f;
+    const float rhoi = v.rho[i], pi_i = v.p_over_rho2[i], ci = v.sound_speed[i];
+    const bool fluid_i = v.fluid[i] != 0.0f;
     for (std::size_t j = b; j < e; j += lanes) {
       const VF dx = xi - load<VF>(X + j), dy = yi - load<VF>(Y + j);
       const VF dz = Dim == 3 ? zi - load<VF>(Z + j) : VF{};
@@ -144,48 +151,49 @@ struct FlowTerms {
 };
 
 template <int Dim, class Kernel, bool Laminar, DensityDiffusion Diffusion>
-void run(const FlowTermsConfig& c, const CellList& cells, const PairView& v,
+void run(const FlowTermsConfig& c, const CellList& cells, const PairView& v, const Movers& mv,
          FlowRates& r) {
-  FlowTerms<Dim, Kernel, Laminar, Diffusion> terms(c, v, r);
-  gather_pairs<Dim>(cells, c.cells_per_support, v.x.data(), v.y.data(), v.z.data(), terms);
+  FlowTerms<Dim, Kernel, Laminar, Diffusion> terms(c, v, mv.view, r);
+  gather_pairs<Dim>(cells, mv.start.data(), c.cells_per_support, v.x.data(), v.y.data(), v.z.data(), terms);
 }
 
 template <int Dim, class Kernel, bool Laminar>
-void by_diffusion(const FlowTermsConfig& c, const CellList& cells,
-                  const PairView& v, FlowRates& r) {
+void by_diffusion(const FlowTermsConfig& c, const CellList& cells, const PairView& v, const Movers& mv,
+                  FlowRates& r) {
   switch (c.diffusion) {
-    case DensityDiffusion::none: return run<Dim, Kernel, Laminar, DensityDiffusion::none>(c, cells, v, r);
+    case DensityDiffusion::none: return run<Dim, Kernel, Laminar, DensityDiffusion::none>(c, cells, v, mv, r);
     case DensityDiffusion::molteni_colagrossi:
-      return run<Dim, Kernel, Laminar, DensityDiffusion::molteni_colagrossi>(c, cells, v, r);
+      return run<Dim, Kernel, Laminar, DensityDiffusion::molteni_colagrossi>(c, cells, v, mv, r);
     case DensityDiffusion::fourtakas:
-      return run<Dim, Kernel, Laminar, DensityDiffusion::fourtakas>(c, cells, v, r);
+      return run<Dim, Kernel, Laminar, DensityDiffusion::fourtakas>(c, cells, v, mv, r);
   }
 }
 
 template <int Dim, class Kernel>
-void by_viscosity(const FlowTermsConfig& c, const CellList& cells,
-                  const PairView& v, FlowRates& r) {
+void by_viscosity(const FlowTermsConfig& c, const CellList& cells, const PairView& v, const Movers& mv,
+                  FlowRates& r) {
   if (c.laminar.nu > 0.0f)
-    by_diffusion<Dim, Kernel, true>(c, cells, v, r);
+    by_diffusion<Dim, Kernel, true>(c, cells, v, mv, r);
   else
-    by_diffusion<Dim, Kernel, false>(c, cells, v, r);
+    by_diffusion<Dim, Kernel, false>(c, cells, v, mv, r);
 }
 
 template <int Dim>
-void by_kernel(const FlowTermsConfig& c, const CellList& cells,
-               const PairView& v, FlowRates& r) {
+void by_kernel(const FlowTermsConfig& c, const CellList& cells, const PairView& v, const Movers& mv,
+               FlowRates& r) {
   if (c.kernel == KernelType::wendland_c2)
-    by_viscosity<Dim, WendlandC2<Dim>>(c, cells, v, r);
+    by_viscosity<Dim, WendlandC2<Dim>>(c, cells, v, mv, r);
   else
-    by_viscosity<Dim, CubicSpline<Dim>>(c, cells, v, r);
+    by_viscosity<Dim, CubicSpline<Dim>>(c, cells, v, mv, r);
 }
 
 // The entry point of this build: dispatch over dimension, kernel and options.
-void compute_in_this_build(const FlowTermsConfig& c, const CellList& cells, const PairView& v, FlowRates& r) {
+void compute_in_this_build(const FlowTermsConfig& c, const CellList& cells, const PairView& v, const Movers& mv,
+                           FlowRates& r) {
   if (c.dim == 2)
-    by_kernel<2>(c, cells, v, r);
+    by_kernel<2>(c, cells, v, mv, r);
   else
-    by_kernel<3>(c, cells, v, r);
+    by_kernel<3>(c, cells, v, mv, r);
 }
 
 }  // namespace

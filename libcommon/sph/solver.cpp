@@ -91,7 +91,7 @@ std::int64_t FlowSolver::evaluate_rates() {
     view_.fluid[k] = p_.kind[m] == kind_fluid ? 1.0f : 0.0f;
   }
   mark_gathering_particles();
-  compute_flow_rates(s_.terms, cells_, view_, rates_);
+  compute_flow_rates(s_.terms, cells_, view_, rates_, movers_);
   const double gx = s_.gravity[0], gy = s_.gravity[1], gz = s_.terms.dim == 3 ? s_.gravity[2] : 0.0;
   std::int64_t pairs = 0;
 #pragma omp parallel for schedule(static) reduction(+ : pairs)

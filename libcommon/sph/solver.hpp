@@ -79,6 +79,7 @@ class FlowSolver {
   CellList cells_;
   PairView view_;
   FlowRates rates_;
+  Movers movers_;  // the rows wall particles at rest gather from (flow_rates.hpp)
   std::vector<std::uint8_t> cell_active_, cell_near_;  // mark_gathering_particles()
   std::vector<double> ax_, ay_, az_, drho_, visc_max_;
   std::vector<double> x0_, y0_, z0_, vx0_, vy0_, vz0_, rho0_;  // symplectic: state at n

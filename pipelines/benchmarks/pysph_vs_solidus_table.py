@@ -97,8 +97,9 @@ def main(path):
           'r < 2h of a fluid particle, self excluded, PySPH / solidus-sph (mean of the first '
           'and last step timed). Pair evaluations: the pairs each code\'s loops evaluate per '
           'force evaluation within r < 2h — PySPH: fluid from fluid + boundary (self '
-          'included) and boundary from fluid; solidus-sph: every particle from every '
-          'particle, self excluded.'
+          'included) and boundary from fluid; solidus-sph: fluid from every particle, '
+          'boundary from fluid and moving particles (those at rest skip each other: zero '
+          'terms), self excluded.'
           % '/'.join(str(v) for v in sorted(set(repeats.values()))))
     if mismatched:
         print()

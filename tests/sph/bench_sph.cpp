@@ -6,12 +6,13 @@
 //   particle_steps/s   particles (fluid + boundary) x steps per second
 //   fluid_steps/s      fluid particles x steps per second
 //   pairs/s            neighbour pairs gathered per second (each pair a particle gathers, once
-//                      per force evaluation: i-j and j-i both count)
+//                      per force evaluation: i-j and j-i both count; wall particles at rest
+//                      gather from the fluid and moving walls only)
 //   neighbours         mean pairs per particle and evaluation
 //   pairs/cpu_s        pairs per second of process CPU time (all threads): on a shared machine
 //                      the wall-clock rates above depend on the load, this one much less
-// Arguments: /<column cells a/dp>/<threads>/<neighbour-grid cells per support: 2 = cells of
-// side h (the default), 1 = side 2h>. The first steps of the release are timed (after
+// Arguments: /<column cells a/dp>/<threads>/<neighbour-grid cells per support: 1 = cells of
+// side 2h (the default), 2 = side h>. The first steps of the release are timed (after
 // 2 warm-up steps), when the column has barely moved.
 // Run: build-*/tests/sph/bench_sph --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>

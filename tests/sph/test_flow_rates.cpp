@@ -62,11 +62,14 @@ Scene make_scene(int dim, double dp, unsigned seed, const TaitEos& eos) {
         s.x.push_back(f((i + 0.5 + 0.2 * u(gen)) * dp));
         s.y.push_back(f((j + 0.5 + 0.2 * u(gen)) * dp));
         s.z.push_back(dim == 3 ? f((k + 0.5 + 0.2 * u(gen)) * dp) : 0.0);
-        const bool fluid = j >= 2;  // the bottom two layers are boundary particles
+        // The bottom two layers are boundary particles, at rest but for a moving strip (i < 4,
+        // as a wall under prescribed motion): walls at rest gather from the fluid and the strip
+        // only, whose terms with other walls at rest vanish; the reference sums over all.
+        const bool fluid = j >= 2, moving = !fluid && i < 4;
         s.fluid.push_back(fluid);
-        s.vx.push_back(fluid ? f(u(gen)) : 0.0);
-        s.vy.push_back(fluid ? f(u(gen)) : 0.0);
-        s.vz.push_back(fluid && dim == 3 ? f(u(gen)) : 0.0);
+        s.vx.push_back(fluid || moving ? f(u(gen)) : 0.0);
+        s.vy.push_back(fluid || moving ? f(u(gen)) : 0.0);
+        s.vz.push_back((fluid || moving) && dim == 3 ? f(u(gen)) : 0.0);
         const double rho = f(eos.rho_ref * (1.0 + 0.01 * u(gen)));
         s.rho.push_back(rho);
         s.p.push_back(f(eos.pressure(rho) / (rho * rho)));
@@ -90,7 +93,9 @@ Reference reference(const Scene& s, const FlowTermsConfig& cfg, const TaitEos& e
       const double F = gradient_factor(cfg.kernel, s.dim, std::sqrt(r2), h);
       const double dvx = s.vx[i] - s.vx[j], dvy = s.vy[i] - s.vy[j], dvz = s.vz[i] - s.vz[j];
       const double vr = dvx * dx + dvy * dy + dvz * dz;
-      ++r.neighbours[i];
+      // Counted as the loop gathers them: a wall particle at rest skips the others at rest.
+      const auto at_rest = [&](std::size_t k) { return !s.fluid[k] && s.vx[k] == 0.0 && s.vy[k] == 0.0 && s.vz[k] == 0.0; };
+      if (!(at_rest(i) && at_rest(j))) ++r.neighbours[i];
       r.visc_max[i] = std::max(r.visc_max[i], std::fabs(h * vr / (r2 + eta2)));
       double d = s.m[j] * vr * F;  // continuity, Eq. 4
       r.scale_d[i] += std::fabs(d);
@@ -180,6 +185,7 @@ TEST_P(SphFlowRates, EveryBuildMatchesTheDirectSum) {
     view.sound_speed[k] = float(s.c[i]), view.mass[k] = float(s.m[i]);
     view.fluid[k] = s.fluid[i] ? 1.0f : 0.0f;
   }
+  Movers movers;
   int builds = 0;
   double worst = 0.0;  // largest error as a fraction of its bound
   for (const PairLoopBuild b : {PairLoopBuild::baseline, PairLoopBuild::avx2, PairLoopBuild::avx512}) {
@@ -187,7 +193,7 @@ TEST_P(SphFlowRates, EveryBuildMatchesTheDirectSum) {
     ++builds;
     FlowRates rates;
     cfg.build = b;
-    compute_flow_rates(cfg, cells, view, rates);
+    compute_flow_rates(cfg, cells, view, rates, movers);
     int count_mismatches = 0;
     for (std::size_t k = 0; k < s.n; ++k) {
       const std::uint32_t i = cells.order[k];
