@@ -145,13 +145,12 @@ void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_s
     row.error = row.setpoint - row.control_temperature;
     record(row, StepReport{true, 0, 0.0, 0.0, 0.0, std::vector<double>(losses_.size(), 0.0), 0.0, 0.0});
   }
-  double& dt_nominal = dt_nominal_;
   const double eps = 1e-9 * std::max(1.0, end);
   std::vector<double> t_new;
   while (time_ < end - eps && (s_.max_steps == 0 || step_ < s_.max_steps)) {
     // Land on segment boundaries and the end; avoid a sliver step just before one.
     const double boundary = programme_ ? programme_->next_boundary(time_) : end;
-    double dt = std::min(dt_nominal, boundary - time_);
+    double dt = std::min(dt_nominal_, boundary - time_);
     if (boundary - time_ - dt < 0.25 * dt && boundary - time_ > dt) dt = 0.5 * (boundary - time_);
 
     // 1. Potential for 1 V with sigma at T^n.
@@ -202,7 +201,7 @@ void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_s
                        std::to_string(dt) + " s (last update " + std::to_string(rep.last_update_K) + " K)");
       }
       dt *= 0.5;
-      dt_nominal = dt;
+      dt_nominal_ = dt;
       pid_ = saved;
     }
     t_.swap(t_new);
@@ -219,7 +218,7 @@ void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_s
     row.control_temperature = control_probe_.read(mesh_, t_);
     row.error = row.setpoint - row.control_temperature;
     record(row, rep);
-    dt_nominal = std::min(s_.dt, dt_nominal * 1.5);  // recover after a cut
+    dt_nominal_ = std::min(s_.dt, dt_nominal_ * 1.5);  // recover after a cut
 
     if (progress) {
       char line[256];

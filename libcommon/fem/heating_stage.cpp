@@ -107,7 +107,7 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
     throw RunError(std::string(e.what()) + "; " + o.output.string() + " keeps the snapshots up to step " +
                    std::to_string(last_snapshot_step) + " and the state of step " + std::to_string(sim.step_count()));
   }
-  write_series_and_state();
+  // The last state is always a snapshot, so the series and state are in the file already.
 
   // Summary on stderr (the checkpoint holds everything).
   const auto& e = sim.energy_series();

@@ -77,7 +77,7 @@ void Movers::build(const CellList& cells, const PairView& all) {
   for (std::size_t c = 0; c < nc; ++c) {
     start[c] = std::uint32_t(from.size());
     for (std::uint32_t k = cells.start[c]; k < cells.start[c + 1]; ++k)
-      if (all.fluid[k] != 0.0f || all.vx[k] != 0.0f || all.vy[k] != 0.0f || all.vz[k] != 0.0f) from.push_back(k);
+      if (all.moves(k)) from.push_back(k);
   }
   start[nc] = std::uint32_t(from.size());
   const std::size_t m = from.size();

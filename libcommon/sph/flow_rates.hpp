@@ -31,6 +31,8 @@ struct PairView {
   // its pair terms are exactly zero (v_ij = 0 between fixed walls), so the loop skips it.
   std::vector<std::uint8_t> gathers;
   void resize(std::size_t n);
+  /// Fluid, or moving: a particle whose flow terms with a wall particle at rest need not vanish.
+  bool moves(std::size_t k) const { return fluid[k] != 0.0f || vx[k] != 0.0f || vy[k] != 0.0f || vz[k] != 0.0f; }
 };
 
 /// The particles that move — fluid, or any particle with a nonzero velocity — in cell order,

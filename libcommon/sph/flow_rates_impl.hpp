@@ -65,9 +65,7 @@ struct FlowTerms {
 
   bool gathers(std::size_t i) const { return v.gathers[i] != 0; }
   // A wall particle at rest: its terms with every other particle at rest vanish.
-  bool from_subset(std::size_t i) const {
-    return v.fluid[i] == 0.0f && v.vx[i] == 0.0f && v.vy[i] == 0.0f && v.vz[i] == 0.0f;
-  }
+  bool from_subset(std::size_t i) const { return !v.moves(i); }
   Sums begin(std::size_t) const { return {}; }
 
   void row(std::size_t i, std::uint32_t b, std::uint32_t e, float xi, float yi, float zi, bool subset,

@@ -11,6 +11,7 @@
 #include "core/units.hpp"
 #include "fem/heating_stage.hpp"
 #include "io/checkpoint.hpp"
+#include "io/h5.hpp"
 #include "meshing/generators.hpp"
 #include "test_support.hpp"
 
@@ -116,6 +117,20 @@ TEST(HeatTool, ResumeEqualsUninterruptedRun) {
       << out;
   for (const char* object : {"/data", "/series", "/state"})
     EXPECT_EQ(test::h5diff(dir / "whole.h5", dir / "resumed.h5", object, &out), 0) << object << ": " << out;
+  // The carried factorisations matter: resumed from a state without them, the solvers
+  // factorise afresh and the snapshots differ (in the last bits).
+  std::filesystem::copy_file(dir / "part.h5", dir / "no_factors.h5");
+  {
+    auto f = h5::File::open_rw(dir / "no_factors.h5");
+    for (const char* name : {"conduction_factorised_matrix", "potential_factorised_matrix"}) {
+      const std::string path = std::string("/state/heat/reals/") + name;
+      f.remove(path);
+      f.write(path, std::vector<double>{}, {0}, "");
+    }
+  }
+  ASSERT_EQ(test::run_command(heat_command(mesh, dir / "refactorised.h5", "--resume " + (dir / "no_factors.h5").string()), &out), 0)
+      << out;
+  EXPECT_EQ(test::h5diff(dir / "whole.h5", dir / "refactorised.h5", "/data", &out), 1);
   io::CheckpointReader whole(dir / "whole.h5", {io::Stage::heat});
   EXPECT_EQ(whole.steps().size(), 9u);  // t = 0, 1, ..., 7 s and the end, 7.6 s
   // A state that does not fit the options: one line naming the file, exit 2.
