@@ -80,7 +80,8 @@ void Movers::build(const CellList& cells, const PairView& all) {
       if (all.moves(k)) from.push_back(k);
   }
   start[nc] = std::uint32_t(from.size());
-  const std::size_t m = from.size();
+  // Everyone moves (no wall at rest gathers from the movers): no copy is needed.
+  const std::size_t m = from.size() == cells.order.size() ? 0 : from.size();
   view.resize(m);
 #pragma omp parallel for schedule(static)
   for (std::size_t q = 0; q < m; ++q) {
