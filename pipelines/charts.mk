@@ -6,10 +6,13 @@
 #   make -f pipelines/charts.mk dam-break-gate  # side studies at a/40: front robustness, a lifted gate
 #   make -f pipelines/charts.mk dam-break-pysph  # the 2D dam break by solidus-sph and PySPH, same particles
 #   make -f pipelines/charts.mk dam-break-sensitivity  # a/40 with alpha, c0, h, kernel, integrator, diffusion varied
+#   make -f pipelines/charts.mk dam-break-openfoam  # the 2D dam break by interFoam (volume of fluid), 3 grids, 2 wall conditions
 #
 # The dam-break sweep runs five resolutions (a/20 ... a/120: about 3 min in all on one core of a
 # quiet 2-core machine), the 3D one two (about 7 min on both cores, 1.7 GB of snapshots), the PySPH cross-check
-# two (a/40 and a/80, about 5 min on both cores, python3-pysph), the sensitivity study 17 runs at a/40 (under 2 min on both cores); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
+# two (a/40 and a/80, about 5 min on both cores, python3-pysph), the sensitivity study 18 runs at a/40 (under 2 min on both cores),
+# the interFoam cross-check six runs (openfoam; a/20 and a/40 about 15 min on one core, the two a/80 runs an hour or more
+# each: OPENFOAM_CELLS="20 40" skips them); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
 include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 
 FIG  := $(TOP)/docs/figures
@@ -20,8 +23,8 @@ DAM  := $(TOP)/cases/dam-break
 DAM_COMMON := $(DAM)/experiments.py $(DAM)/front_vs_resolution.py $(DAM)/column_height.py \
               $(BIN)/solidus-sph/solidus-sph
 
-.PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity heating
-all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity heating
+.PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
+all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
 
 dam-break: $(FIG)/dam_break_front.png
 $(FIG)/dam_break_front.png: $(DAM_COMMON) $(DAM)/dam-break-2d.ini
@@ -48,6 +51,13 @@ dam-break-sensitivity: $(FIG)/dam_break_sensitivity.png
 $(FIG)/dam_break_sensitivity.png: $(DAM)/sensitivity.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini $(FIG)/dam_break_resolution.csv
 	$(PY) $(DAM)/sensitivity.py --tool $(BIN)/solidus-sph/solidus-sph \
 	  --out $(RUNS)/dam-break --figures $(FIG)
+
+# Compares solidus-sph's sweep (dam_break_front.csv, made by dam-break) with interFoam's fronts.
+OPENFOAM_CELLS ?= 20 40 80
+dam-break-openfoam: $(FIG)/dam_break_openfoam.png
+$(FIG)/dam_break_openfoam.png: $(DAM)/openfoam_cross_check.py $(DAM)/experiments.py $(DAM)/front_vs_resolution.py \
+                               $(FIG)/dam_break_front.png
+	$(PY) $(DAM)/openfoam_cross_check.py --out $(RUNS)/openfoam --figures $(FIG) --cells $(OPENFOAM_CELLS)
 
 heating: $(FIG)/heating_gleeble_c45.png
 $(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 $(TOP)/cases/gleeble-c45/plot.py

@@ -2,7 +2,8 @@
 # Installs every Debian 12 package Solidus needs, with apt-get.
 # Idempotent: when everything is already installed it only runs dpkg-query (well under a second).
 #   pipelines/setup-debian.sh               what the build, the tests and the cases need
-#   pipelines/setup-debian.sh --benchmarks  also PySPH, for the side-by-side SPH benchmark
+#   pipelines/setup-debian.sh --benchmarks  also PySPH and OpenFOAM, for the side-by-side SPH benchmark
+#                                           and the cross-checks by other codes (docs/sph.md)
 set -euo pipefail
 
 PACKAGES=(
@@ -19,6 +20,7 @@ PACKAGES=(
 
 if [ "${1:-}" = "--benchmarks" ]; then
   PACKAGES+=(python3-pysph python3-scipy)  # pipelines/benchmarks/pysph_vs_solidus.sh
+  PACKAGES+=(openfoam)  # interFoam: cases/dam-break/openfoam_cross_check.py, tests/sph/openfoam_standing_wave.py
 fi
 
 missing=()

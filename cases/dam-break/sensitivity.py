@@ -42,6 +42,7 @@ RUNS = [
     ("Molteni diffusion", {"density-diffusion": "molteni"}),
     ("Fourtakas diffusion", {"density-diffusion": "fourtakas"}),
     ("water's nu = 1e-6 m^2/s", {"viscosity": 1e-6}),
+    ("no artificial viscosity with the walls", {"wall-viscosity-factor": 0.0}),
 ]
 
 
@@ -108,6 +109,8 @@ def plot(rows, figures):
               ("h", lambda r: r["run"].startswith("h "), "^", "h = 1.0, 1.7 dp"),
               ("other", lambda r: r["run"] in ("cubic spline", "symplectic", "water's nu = 1e-6 m^2/s"), "x",
                "cubic spline; symplectic; water's nu = 1e-6 m^2/s"),
+              ("walls", lambda r: r["run"] == "no artificial viscosity with the walls", "v",
+               "no artificial viscosity with the walls"),
               ("diffusion", lambda r: r["run"].endswith("diffusion"), "+", "Molteni, Fourtakas diffusion")]
     for _, member, marker, label in groups:
         rs = [r for r in rows if member(r)]

@@ -86,6 +86,7 @@ struct FlowTerms {
     const float vxi = v.vx[i], vyi = v.vy[i], vzi = Dim == 3 ? v.vz[i] : 0.0f;
     const float rhoi = v.rho[i], pi_i = v.p_over_rho2[i], ci = v.sound_speed[i];
     const bool fluid_i = v.fluid[i] != 0.0f;
+    const float wall_factor = cfg.artificial.wall_factor;
     for (std::size_t j = b; j < e; j += lanes) {
       const VF dx = xi - load<VF>(X + j), dy = yi - load<VF>(Y + j);
       const VF dz = Dim == 3 ? zi - load<VF>(Z + j) : VF{};
@@ -104,7 +105,11 @@ struct FlowTerms {
       if (!fluid_i) continue;  // dynamic boundary particles: continuity only
       const VF rhoj = load<VF>(RHO + j);
       const VF mu = ArtificialViscosity::mu(vr, h * inv_r2eta2);
-      const VF pi_ij = cfg.artificial.pi(mu, 0.5f * (ci + load<VF>(C + j)), 0.5f * (rhoi + rhoj));
+      VF pi_ij = cfg.artificial.pi(mu, 0.5f * (ci + load<VF>(C + j)), 0.5f * (rhoi + rhoj));
+      if (wall_factor != 1.0f) {  // the same for every pair: a predicted branch
+        const VF fluid_j = load<VF>(FL + j);
+        pi_ij *= fluid_j + (1.0f - fluid_j) * wall_factor;
+      }
       const VF fp = -mj * (pi_i + load<VF>(P + j) + pi_ij) * f;
       VF fx = fp * dx, fy = fp * dy, fz = fp * dz;
       const VF f_r2 = f * r2 * inv_r2eta2;

@@ -82,6 +82,11 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
       ->capture_default_str()->group(ph);
   app.add_option("--beta", o.beta, "Monaghan artificial viscosity beta [1]")->check(cli::non_negative())
       ->capture_default_str()->group(ph);
+  app.add_option("--wall-viscosity-factor", o.wall_viscosity_factor,
+                 "Multiplies the artificial viscosity between fluid and boundary particles [1] (DualSPHysics' "
+                 "ViscoBoundFactor): 1 brakes fluid sliding along a wall as fluid brakes fluid; 0 leaves the "
+                 "walls' pressure only, which keeps the dam break's column from clinging to its wall")
+      ->check(cli::non_negative())->capture_default_str()->group(ph);
   app.add_option("--viscosity", o.viscosity, "Kinematic viscosity nu, Morris laminar term [m^2/s] (0: off)")
       ->check(cli::non_negative())->capture_default_str()->group(ph);
   app.add_option("--density-diffusion", o.density_diffusion,
@@ -244,6 +249,7 @@ SphSetup setup_from(const SphOptions& o) {
   st.terms.kernel = kernel_from_string(o.kernel);
   st.terms.artificial.alpha = float(o.alpha);
   st.terms.artificial.beta = float(o.beta);
+  st.terms.artificial.wall_factor = float(o.wall_viscosity_factor);
   st.terms.laminar.nu = float(o.viscosity);
   st.terms.diffusion = density_diffusion_from_string(o.density_diffusion);
   DensityDiffusionTerm& dd = st.terms.diffusion_term;

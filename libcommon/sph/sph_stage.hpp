@@ -38,6 +38,7 @@ struct SphOptions {
   std::string gravity;         // m/s^2; empty: -9.80665 along y (2D) or z (3D)
   std::string kernel = "wendland";
   double alpha = 0.1, beta = 0.0;
+  double wall_viscosity_factor = 1.0;  // artificial viscosity between fluid and boundary particles, times alpha's
   double viscosity = 0.0;      // m^2/s, Morris laminar viscosity (0: off)
   std::string density_diffusion = "none";
   double delta = 0.1;

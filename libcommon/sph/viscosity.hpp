@@ -3,6 +3,9 @@
 ///  - Monaghan (1992) artificial viscosity Pi_ij, added to the pressure term of the momentum
 ///    equation (seed Eq. 5): Pi_ij = (-alpha cbar mu + beta mu^2) / rhobar for approaching
 ///    pairs (v_ij . r_ij < 0), 0 otherwise; mu = h v_ij . r_ij / (r^2 + eta^2), eta^2 = 0.01 h^2.
+///    Between a fluid particle and a boundary particle it is multiplied by wall_factor
+///    (DualSPHysics' ViscoBoundFactor): at 1 the walls brake the fluid sliding along them as much
+///    as fluid brakes fluid, which holds the dam break's column up against its wall (docs/sph.md).
 ///  - Morris, Fox & Zhu (1997) laminar viscosity for a physical kinematic viscosity nu:
 ///    dv_i/dt += sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (r_ij . grad_i W) / (r^2 + eta^2) v_ij,
 ///    with mu = rho nu. Solidification will make nu (and hence mu) per particle.
@@ -10,6 +13,7 @@ namespace solidus::sph {
 
 struct ArtificialViscosity {
   float alpha = 0.1f, beta = 0.0f;
+  float wall_factor = 1.0f;  // Pi_ij multiplier for fluid-boundary pairs
   /// mu_ij, zero for separating pairs. `vr` = v_ij . r_ij, `h_over_r2eta2` = h / (r^2 + eta^2).
   /// `V`: float or a simd.hpp vector.
   template <class V>

@@ -13,7 +13,10 @@ add_executable(test_sph
 )
 target_include_directories(test_sph PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(test_sph PRIVATE solidus_sph GTest::gtest_main)
-target_compile_definitions(test_sph PRIVATE SOLIDUS_SPH_EXE="$<TARGET_FILE:solidus-sph>")
+# SOLIDUS_FIGURES_DIR: the committed figures' numbers, of which the dam-break test reads the
+# interFoam front (cases/dam-break/openfoam_cross_check.py writes it).
+target_compile_definitions(test_sph PRIVATE SOLIDUS_SPH_EXE="$<TARGET_FILE:solidus-sph>"
+                           SOLIDUS_FIGURES_DIR="${PROJECT_SOURCE_DIR}/docs/figures")
 add_dependencies(test_sph solidus-sph)
 # Passive OpenMP waiting: on a machine shared by several builds, spinning threads at the
 # step loop's barriers cost 10x (measured); results do not depend on it.

@@ -14,10 +14,22 @@
 // more (a/40, a/80: cases/dam-break/cross_check.py); docs/sph.md has the figures. The strict
 // comparison is kept below, disabled (run it with --gtest_also_run_disabled_tests), rather than
 // loosened until it passes.
+//
+// What the experiments leave open, an independent solution of the same equations settles: a
+// finite-volume Navier-Stokes solver with a volume of fluid (OpenFOAM's interFoam, slip walls,
+// no gate: cases/dam-break/openfoam_cross_check.py) leads Martin & Moyce by 12.7-12.8 % on
+// average at a/20, a/40 and a/80 alike. The enabled test below holds the default resolution to
+// within 5 % of that converged front.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "sph_test_support.hpp"
 #include "test_support.hpp"
@@ -65,6 +77,60 @@ TEST(SphDamBreak, SurgeFrontBetweenExperimentAndShallowWaterBound) {
     EXPECT_GT(e, -0.05) << "T = " << p.T;
   }
   EXPECT_GT(ZT.back().second, 4.0);
+}
+
+namespace {
+// The front of interFoam's finest slip-wall run, (T, Z), from the CSV the cross-check script
+// commits to docs/figures; empty (and a failure) when the file or its rows are missing.
+std::vector<std::pair<double, double>> volume_of_fluid_front(int& cells_per_a) {
+  const std::string path = std::string(SOLIDUS_FIGURES_DIR) + "/dam_break_openfoam_front.csv";
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::pair<double, double>> front;
+  cells_per_a = 0;
+  if (!in || !std::getline(in, line) || line.rfind("walls,cells_per_a,T,Z", 0) != 0) {
+    ADD_FAILURE() << path << ": expected a CSV with the header walls,cells_per_a,T,Z,...";
+    return front;
+  }
+  std::vector<std::tuple<int, double, double>> rows;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string walls, cells, T, Z;
+    if (std::getline(row, walls, ',') && walls == "slip" && std::getline(row, cells, ',') &&
+        std::getline(row, T, ',') && std::getline(row, Z, ','))
+      rows.emplace_back(std::stoi(cells), std::stod(T), std::stod(Z));
+  }
+  for (const auto& [c, T, Z] : rows) cells_per_a = std::max(cells_per_a, c);
+  for (const auto& [c, T, Z] : rows)
+    if (c == cells_per_a) front.emplace_back(T, Z);
+  if (front.empty()) ADD_FAILURE() << path << ": no slip-wall rows";
+  return front;
+}
+}  // namespace
+
+// The default resolution against a converged independent solution of the flow (interFoam,
+// slip walls; its mean front moves by 0.1 point from a/40 to a/80 cells): within 5 % at every
+// one of its samples for T = 1-3.4, where the experiments are compared. The SPH front trails
+// it, by 4.4 % on average (at most 4.8 %) at a/40, 1.2 % at a/120 (docs/sph.md).
+TEST(SphDamBreak, SurgeFrontWithinFivePercentOfVolumeOfFluidSolution) {
+  int cells = 0;
+  const auto vof = volume_of_fluid_front(cells);
+  ASSERT_FALSE(vof.empty());
+  solidus::test::TempDir dir;
+  const auto ZT = dam_break_front(dir.path(), 40);
+  double worst = 0.0;
+  int compared = 0;
+  for (const auto& [T, Z] : vof) {
+    if (T < 1.0 || T > 3.4) continue;
+    const double e = sphtest::interpolate(ZT, T) / Z - 1.0;
+    EXPECT_LT(std::fabs(e), 0.05) << "T = " << T << ": interFoam (a/" << cells << ") Z = " << Z;
+    worst = std::max(worst, std::fabs(e));
+    ++compared;
+  }
+  EXPECT_GE(compared, 33);  // samples every 0.005 s, 0.0714 in T: 34 for T = 1-3.4
+  RecordProperty("worst_difference_interfoam", std::to_string(worst));
+  std::printf("surge front against interFoam a/%d, T = 1-3.4: largest difference %.1f %% over %d samples\n",
+              cells, 100 * worst, compared);
 }
 
 // The criterion at the default resolution dp = a/40.

@@ -101,7 +101,8 @@ Reference reference(const Scene& s, const FlowTermsConfig& cfg, const TaitEos& e
       r.scale_d[i] += std::fabs(d);
       if (s.fluid[i]) {
         const double mu = vr < 0.0 ? h * vr / (r2 + eta2) : 0.0;
-        const double pi_ij = -alpha * 0.5 * (s.c[i] + s.c[j]) * mu / (0.5 * (s.rho[i] + s.rho[j]));
+        const double pi_ij = -alpha * 0.5 * (s.c[i] + s.c[j]) * mu / (0.5 * (s.rho[i] + s.rho[j])) *
+                             (s.fluid[j] ? 1.0 : double(cfg.artificial.wall_factor));
         const double fp = -s.m[j] * (s.p[i] + s.p[j] + pi_ij) * F;  // momentum, Eq. 5
         double fx = fp * dx, fy = fp * dy, fz = fp * dz;
         const double nu = cfg.laminar.nu;
@@ -158,6 +159,9 @@ TEST_P(SphFlowRates, EveryBuildMatchesTheDirectSum) {
   const double g[3] = {0.0, dim == 2 ? -9.81 : 0.0, dim == 3 ? -9.81 : 0.0};
   cfg.diffusion_term.set_hydrostatic(eos.rho_ref, eos.b(), eos.gamma, g, 2.0 * h);
   if (laminar) cfg.laminar.nu = 1.0e-2f;  // large enough to matter against the pressure term
+  // The laminar cases also scale the artificial viscosity with the walls, so that both of the
+  // loop's paths (factor 1, and any other) meet the direct sum.
+  if (laminar) cfg.artificial.wall_factor = 0.25f;
   const Reference ref = reference(s, cfg, eos);
 
   ParticleArrays p;

@@ -10,7 +10,9 @@
 // of linear theory; 9.6, 3.3 and 4.2 % at h = 1.0, 2.0 and 3.0 dp; nearly the same at half the dp
 // (6.2 %) and in a tank twice as long (5.7 %); more at a smaller amplitude (8.6 % at A = 1 dp,
 // 4.9 % at 4 dp). PySPH's WCSPH scheme on the same particles gives 8.1 %
-// (tests/sph/pysph_standing_wave.py): the model's error, not this code's. The damping is
+// (tests/sph/pysph_standing_wave.py): the model's error, not this code's. A grid solver (OpenFOAM's
+// interFoam, tests/sph/openfoam_standing_wave.py) meets the theory within 0.15 % in the same
+// tank with the same measure, so the reference and the measure are sound. The damping is
 // 1.2-8 times 2 nu_art k^2 with Monaghan's nu_art = alpha c0 h / 8. docs/sph.md, "Standing
 // wave", has the figures. The criterion (2 %) allows for what is known to shift the period a
 // priori: the walls' position, uncertain by dp / 2 on each side (0.8 %), the compressibility,
@@ -43,6 +45,7 @@ struct WaveCase {
   double h_factor;  // h / dp
   double amplitude; // A, m
   double length;    // L, m
+  double wall_viscosity_factor = 1.0;  // the artificial viscosity with the walls, times alpha's
 };
 
 struct WaveResult {
@@ -63,6 +66,7 @@ WaveResult standing_wave(const WaveCase& c) {
   o.rho_ref = 1000.0;
   o.sound_speed = 10.0;  // 10 sqrt(g H)
   o.alpha = 0.1;
+  o.wall_viscosity_factor = c.wall_viscosity_factor;
   o.threads = 1;
   SphSetup setup = setup_from(o);
   ParticleArrays& p = setup.particles;
@@ -121,15 +125,16 @@ WaveResult standing_wave(const WaveCase& c) {
   }
   w.period = 2.0 * (zeros[3] - zeros[0]) / 3.0;
   w.decay_rate = std::log(extremes[0] / extremes[2]) / (extreme_times[2] - extreme_times[0]);
-  std::printf("standing wave, dp = %g m, h = %g dp, A = %g m, L = %g m: period %.4f s, linear theory "
-              "%.4f s (%+.2f %%); amplitude decay %.3f 1/s, 2 nu_art k^2 = %.3f 1/s (ratio %.1f)\n",
-              c.dp, c.h_factor, A, L, w.period, w.theory, 100 * (w.period / w.theory - 1), w.decay_rate,
+  std::printf("standing wave, dp = %g m, h = %g dp, A = %g m, L = %g m, wall viscosity factor %g: period %.4f s, "
+              "linear theory %.4f s (%+.2f %%); amplitude decay %.3f 1/s, 2 nu_art k^2 = %.3f 1/s (ratio %.1f)\n",
+              c.dp, c.h_factor, A, L, c.wall_viscosity_factor, w.period, w.theory, 100 * (w.period / w.theory - 1), w.decay_rate,
               2 * w.nu_art * k * k, w.decay_rate / (2 * w.nu_art * k * k));
   return w;
 }
 
 void PrintTo(const WaveCase& c, std::ostream* os) {
-  *os << "dp" << 1e3 * c.dp << "mm_h" << c.h_factor << "dp_A" << 1e3 * c.amplitude << "mm_L" << c.length << "m";
+  *os << "dp" << 1e3 * c.dp << "mm_h" << c.h_factor << "dp_A" << 1e3 * c.amplitude << "mm_L" << c.length << "m_wall"
+      << c.wall_viscosity_factor;
 }
 
 class SphStandingWave : public testing::TestWithParam<WaveCase> {};
@@ -141,11 +146,12 @@ TEST_P(SphStandingWave, DISABLED_PeriodWithinTwoPercentOfLinearTheory) {
 }
 
 // The dam break's h/dp at two resolutions; h/dp 1.0, 2.0 and 3.0; a half and a double
-// amplitude; a tank twice as long.
+// amplitude; a tank twice as long; no artificial viscosity with the walls.
 INSTANTIATE_TEST_SUITE_P(Cases, SphStandingWave,
                          testing::Values(WaveCase{0.0025, 1.3, 0.005, 0.2}, WaveCase{0.00125, 1.3, 0.005, 0.2},
                                          WaveCase{0.0025, 1.0, 0.005, 0.2}, WaveCase{0.0025, 2.0, 0.005, 0.2},
                                          WaveCase{0.0025, 1.3, 0.0025, 0.2}, WaveCase{0.0025, 1.3, 0.01, 0.2},
-                                         WaveCase{0.0025, 1.3, 0.005, 0.4}, WaveCase{0.0025, 3.0, 0.005, 0.2}));
+                                         WaveCase{0.0025, 1.3, 0.005, 0.4}, WaveCase{0.0025, 3.0, 0.005, 0.2},
+                                         WaveCase{0.0025, 1.3, 0.005, 0.2, 0.0}));
 
 }  // namespace

@@ -1,0 +1,394 @@
+#!/usr/bin/python3
+"""The 2D dam break by a finite-volume Navier-Stokes solver with a volume of fluid (OpenFOAM's
+interFoam, Debian's openfoam 1912): an independent method's surge front and column height, for
+docs/sph.md.
+
+    /usr/bin/python3 cases/dam-break/openfoam_cross_check.py --out runs/openfoam \
+        --figures docs/figures [--cells 20 40 80] [--walls slip noSlip] [--plot-only]
+
+Why: the SPH front leads Martin & Moyce by more as the resolution grows (docs/sph.md). Is that
+lead SPH's, or does any converged solution of the flow's equations lead the experiment? interFoam
+shares no code and no discretisation with SPH: a fixed grid, a sharp interface (MULES), water and
+air both solved, incompressible. Same scene as cases/dam-break/dam-break-2d.ini: a column a = 0.1 m
+wide and 2a high at the left wall of a tank 5a long and 3a high (open at the top), released at
+t = 0, g = 9.80665 m/s^2. Water rho 1000 kg/m^3, nu 1e-6 m^2/s; air rho 1 kg/m^3, nu 1.48e-5 m^2/s;
+surface tension 0.07 N/m; laminar. Walls "slip" (the inviscid flow SPH's artificial viscosity
+approximates) or "noSlip" (the experiment's).
+
+Each run: a grid of square cells a/cells, to t = 0.35 s, fields every 0.005 s. The front is the
+largest x at which the water fraction crosses 0.5 along any row of cells (linear between cell
+centres); the column height H is read 5-10 mm from the left wall (solidus-sph reads its
+column 2-4 dp = 5-10 mm from the wall at a/40) as the top of the water connected to the floor
+(where the fraction first falls through 0.5 going up), and H_water as all the water above that
+spot (the fraction summed over the cells), each averaged over the cell columns there. Writes <figures>/dam_break_openfoam.csv (the
+errors, one row per run), <figures>/dam_break_openfoam_front.csv (T, Z, H of each run) and
+<figures>/dam_break_openfoam.png (the fronts, the experiments, and solidus-sph's a/40 and a/120
+fronts), and <figures>/dam_break_openfoam_vs_sph.csv (each solidus-sph front of the resolution
+sweep, <figures>/dam_break_front.csv, against the finest grid of each wall condition, T = 1-3.4)
+when the sweep's curves are there.
+"""
+import argparse
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from experiments import A, G, KO, MM, MM_EARLY, MM_HEIGHT, compared  # noqa: E402
+from front_vs_resolution import errors, front_speed  # noqa: E402
+
+LENGTH, HEIGHT = 5 * A, 3 * A  # tank, m
+END_TIME, WRITE_INTERVAL = 0.35, 0.005  # s
+
+HEADER = """FoamFile
+{{
+    version     2.0;
+    format      ascii;
+    class       {cls};
+    location    "{loc}";
+    object      {obj};
+}}
+"""
+
+
+def write(case, path, cls, body):
+    loc, obj = os.path.split(path)
+    full = os.path.join(case, path)
+    os.makedirs(os.path.dirname(full), exist_ok=True)
+    with open(full, "w") as f:
+        f.write(HEADER.format(cls=cls, loc=loc, obj=obj) + body)
+
+
+def write_case(case, length, height, dx, walls, max_courant, end_time, write_interval, sigma=0.07,
+               max_dt=1.0, alpha="uniform 0"):
+    """An interFoam case of a 2D tank length x height [m], open at the top, in square cells of
+    dx [m]: mesh, schemes, solvers, water and air (surface tension sigma [N/m]), gravity, the
+    fields at rest, the water fraction given by `alpha` (an OpenFOAM internalField: "uniform 0",
+    or a nonuniform List<scalar> in blockMesh's cell order, x fastest). Returns the cells along x
+    and y."""
+    shutil.rmtree(case, ignore_errors=True)
+    nx, ny = round(length / dx), round(height / dx)
+    write(case, "system/blockMeshDict", "dictionary", f"""
+convertToMeters 1;
+vertices ( (0 0 0) ({length} 0 0) ({length} {height} 0) (0 {height} 0)
+           (0 0 {dx}) ({length} 0 {dx}) ({length} {height} {dx}) (0 {height} {dx}) );
+blocks ( hex (0 1 2 3 4 5 6 7) ({nx} {ny} 1) simpleGrading (1 1 1) );
+boundary
+(
+    walls {{ type wall; faces ( (0 4 7 3) (2 6 5 1) (1 5 4 0) ); }}
+    atmosphere {{ type patch; faces ( (3 7 6 2) ); }}
+    frontAndBack {{ type empty; faces ( (0 3 2 1) (4 5 6 7) ); }}
+);
+""")
+    write(case, "system/controlDict", "dictionary", f"""
+application     interFoam;
+startFrom       startTime;
+startTime       0;
+stopAt          endTime;
+endTime         {end_time};
+deltaT          1e-5;
+writeControl    adjustableRunTime;
+writeInterval   {write_interval};
+purgeWrite      0;
+writeFormat     ascii;
+writePrecision  8;
+writeCompression off;
+timeFormat      general;
+timePrecision   6;
+runTimeModifiable no;
+adjustTimeStep  yes;
+maxCo           {max_courant};
+maxAlphaCo      {max_courant};
+maxDeltaT       {max_dt};
+""")
+    write(case, "system/fvSchemes", "dictionary", """
+ddtSchemes { default Euler; }
+gradSchemes { default Gauss linear; }
+divSchemes
+{
+    div(rhoPhi,U)  Gauss linearUpwind grad(U);
+    div(phi,alpha) Gauss vanLeer;
+    div(phirb,alpha) Gauss linear;
+    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;
+}
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes { default corrected; }
+""")
+    write(case, "system/fvSolution", "dictionary", """
+solvers
+{
+    "alpha.water.*"
+    {
+        nAlphaCorr 2; nAlphaSubCycles 1; cAlpha 1;
+        MULESCorr yes; nLimiterIter 3;
+        solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0;
+    }
+    "pcorr.*" { solver PCG; preconditioner DIC; tolerance 1e-5; relTol 0; }
+    p_rgh { solver PCG; preconditioner DIC; tolerance 1e-7; relTol 0.05; }
+    p_rghFinal { $p_rgh; relTol 0; }
+    "(U|UFinal)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-7; relTol 0; }
+}
+PIMPLE { momentumPredictor no; nOuterCorrectors 1; nCorrectors 3; nNonOrthogonalCorrectors 0; }
+relaxationFactors { equations { ".*" 1; } }
+""")
+    write(case, "constant/transportProperties", "dictionary", f"""
+phases (water air);
+water {{ transportModel Newtonian; nu 1e-06; rho 1000; }}
+air {{ transportModel Newtonian; nu 1.48e-05; rho 1; }}
+sigma {sigma};
+""")
+    write(case, "constant/turbulenceProperties", "dictionary", "simulationType laminar;\n")
+    write(case, "constant/g", "uniformDimensionedVectorField",
+          f"dimensions [0 1 -2 0 0 0 0];\nvalue (0 {-G} 0);\n")
+    wall_u = "type noSlip;" if walls == "noSlip" else "type slip;"
+    write(case, "0/U", "volVectorField", f"""
+dimensions [0 1 -1 0 0 0 0];
+internalField uniform (0 0 0);
+boundaryField
+{{
+    walls {{ {wall_u} }}
+    atmosphere {{ type pressureInletOutletVelocity; value uniform (0 0 0); }}
+    frontAndBack {{ type empty; }}
+}}
+""")
+    write(case, "0/p_rgh", "volScalarField", """
+dimensions [1 -1 -2 0 0 0 0];
+internalField uniform 0;
+boundaryField
+{
+    walls { type fixedFluxPressure; value uniform 0; }
+    atmosphere { type totalPressure; p0 uniform 0; }
+    frontAndBack { type empty; }
+}
+""")
+    write(case, "0/alpha.water", "volScalarField", f"""
+dimensions [0 0 0 0 0 0 0];
+internalField {alpha};
+boundaryField
+{{
+    walls {{ type zeroGradient; }}
+    atmosphere {{ type inletOutlet; inletValue uniform 0; value uniform 0; }}
+    frontAndBack {{ type empty; }}
+}}
+""")
+    return nx, ny
+
+
+def write_dam_break(case, cells, walls, max_courant):
+    """The dam break: the tank, and a setFieldsDict that fills the column x < a, y < 2a."""
+    nx, ny = write_case(case, LENGTH, HEIGHT, A / cells, walls, max_courant, END_TIME, WRITE_INTERVAL)
+    write(case, "system/setFieldsDict", "dictionary", f"""
+defaultFieldValues ( volScalarFieldValue alpha.water 0 );
+regions ( boxToCell {{ box (0 0 -1) ({A} {2 * A} 1); fieldValues ( volScalarFieldValue alpha.water 1 ); }} );
+""")
+    return nx, ny
+
+
+def run(case):
+    """blockMesh, setFields (where the case has a setFieldsDict), interFoam on one core; returns
+    interFoam's wall time [s]."""
+    # Debian's OpenFOAM finds its etc/controlDict through WM_PROJECT_DIR, which its etc/bashrc
+    # would set; the binaries need nothing else from that script.
+    env = dict(os.environ, WM_PROJECT_DIR=os.environ.get("WM_PROJECT_DIR", "/usr/share/openfoam"))
+
+    def call(tool):
+        log_path = os.path.join(case, f"log.{tool}")
+        with open(log_path, "w") as log:
+            if subprocess.run([tool], cwd=case, stdout=log, stderr=subprocess.STDOUT, env=env).returncode != 0:
+                raise SystemExit(f"{tool} failed in {case}: see {log_path}")
+    call("blockMesh")
+    if os.path.exists(os.path.join(case, "system", "setFieldsDict")):
+        call("setFields")
+    start = time.monotonic()
+    call("interFoam")
+    return time.monotonic() - start
+
+
+def read_alpha(path, nx, ny):
+    """The water fraction of every cell as an (ny, nx) array: blockMesh numbers the cells of one
+    block x fastest, then y."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\((.*?)\)\s*;", text, re.S)
+    if m is None:  # a uniform field (the first write, before the column has moved, cannot be)
+        m = re.search(r"internalField\s+uniform\s+(\S+);", text)
+        return np.full((ny, nx), float(m.group(1)))
+    values = np.array(m.group(2).split(), dtype=float)
+    if values.size != nx * ny:
+        raise SystemExit(f"{path}: expected {nx * ny} cell values, found {values.size}")
+    return values.reshape(ny, nx)
+
+
+def front_x(alpha, dx):
+    """The largest x at which a row's water fraction falls through 0.5, linear between centres."""
+    best = 0.0
+    xc = (np.arange(alpha.shape[1]) + 0.5) * dx
+    for row in alpha:
+        wet = np.nonzero(row >= 0.5)[0]
+        if wet.size == 0:
+            continue
+        i = wet[-1]
+        if i + 1 < row.size:
+            x = xc[i] + dx * (row[i] - 0.5) / (row[i] - row[i + 1])
+        else:
+            x = LENGTH
+        best = max(best, x)
+    return best
+
+
+def column_height(alpha, dx):
+    """Water depth 5-10 mm from the left wall, two ways, each the mean over the cell columns there:
+    the top of the water connected to the floor (where the fraction first falls through 0.5 going
+    up, linear between centres: what solidus-sph's column_top reads), and the fraction summed
+    over the column's cells (all the water above that spot, droplets and film included)."""
+    xc = (np.arange(alpha.shape[1]) + 0.5) * dx
+    band = np.nonzero((xc >= 0.005) & (xc <= 0.010))[0]
+    tops = []
+    for i in band:
+        col = alpha[:, i]
+        dry = np.nonzero(col < 0.5)[0]
+        j = dry[0] if dry.size else col.size
+        tops.append(0.0 if j == 0 else (j - 0.5) * dx + (dx * (col[j - 1] - 0.5) / (col[j - 1] - col[j])
+                                                             if j < col.size else 0.5 * dx))
+    return float(np.mean(tops)), float(alpha[:, band].sum(axis=0).mean() * dx)
+
+
+def write_times(case):
+    """The case's time folders after t = 0, in order (OpenFOAM names them by their time)."""
+    return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d) and float(d) > 0), key=float)
+
+
+def results(case, nx, ny):
+    """t [s], front x [m], column height [m] two ways (column_height) and the water's volume per
+    metre of depth [m^2], at t = 0 and each write."""
+    dx = LENGTH / nx
+    times = write_times(case)
+    t = np.array([0.0] + [float(d) for d in times])
+    alphas = [read_alpha(os.path.join(case, "0", "alpha.water"), nx, ny)]
+    alphas += [read_alpha(os.path.join(case, d, "alpha.water"), nx, ny) for d in times]
+    X = np.array([front_x(a, dx) for a in alphas])
+    h = np.array([column_height(a, dx) for a in alphas])
+    water = np.array([a.sum() * dx * dx for a in alphas])
+    return t, X, h[:, 0], h[:, 1], water
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--out", required=True, help="folder for the OpenFOAM cases (created if missing)")
+    ap.add_argument("--figures", required=True,
+                    help="folder for the chart and its CSV numbers (created if missing; docs/figures updates the docs)")
+    ap.add_argument("--cells", type=int, nargs="+", default=[20, 40, 80],
+                    help="resolutions, cells per a = 0.1 m [default 20 40 80]")
+    ap.add_argument("--walls", nargs="+", choices=["slip", "noSlip"], default=["slip", "noSlip"],
+                    help="wall conditions for the velocity [default slip noSlip]")
+    ap.add_argument("--max-courant", type=float, default=0.25,
+                    help="largest Courant number of the adaptive step (flow and interface), 1 [default 0.25]")
+    ap.add_argument("--plot-only", action="store_true",
+                    help="do not run OpenFOAM: read the cases already under --out")
+    args = ap.parse_args()
+    for tool in ("blockMesh", "setFields", "interFoam"):
+        if not args.plot_only and shutil.which(tool) is None:
+            raise SystemExit(f"{tool}: not found; install OpenFOAM with pipelines/setup-debian.sh --benchmarks")
+    os.makedirs(args.out, exist_ok=True)
+    os.makedirs(args.figures, exist_ok=True)
+    rows, curves = [], []
+    tau_scale, T_scale = np.sqrt(G / A), np.sqrt(2 * G / A)
+    for walls in args.walls:
+        for cells in args.cells:
+            case = os.path.join(args.out, f"dam-break-{walls}-{cells}")
+            nx, ny = round(LENGTH / (A / cells)), round(HEIGHT / (A / cells))
+            wall_time = float("nan")
+            if not args.plot_only:
+                write_dam_break(case, cells, walls, args.max_courant)
+                print(f"openfoam: {walls} walls, a/{cells} ({nx} x {ny} cells) ...", flush=True)
+                wall_time = run(case)
+                with open(os.path.join(case, "wall_time_s"), "w") as f:
+                    f.write(f"{wall_time:.1f}\n")
+            elif not os.path.isdir(os.path.join(case, "0")):
+                raise SystemExit(f"{case}: no OpenFOAM case to read (--plot-only reads the runs of an earlier call)")
+            elif os.path.exists(os.path.join(case, "wall_time_s")):
+                wall_time = float(open(os.path.join(case, "wall_time_s")).read())
+            # A run stopped early keeps the fields it wrote: its errors cover the points up to
+            # its end (end_time_s), NaN after.
+            t, X, h, h_water, water = results(case, nx, ny)
+            T, Z, tau, H, H_water = t * T_scale, X / A, t * tau_scale, h / (2 * A), h_water / (2 * A)
+            emm, eko = errors(T, Z, MM), errors(T, Z, KO)
+            eh = np.interp(MM_HEIGHT[:, 0], tau, H, left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
+            ehw = np.interp(MM_HEIGHT[:, 0], tau, H_water, left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
+            early, late = MM_HEIGHT[:, 0] < 2.0, MM_HEIGHT[:, 0] >= 2.0
+            rows.append({"walls": walls, "cells_per_a": cells, "cells": nx * ny, "wall_time_s": wall_time,
+                         "end_time_s": t[-1],
+                         "mm_mean_error": np.mean(emm), "mm_mean_abs_error": np.mean(np.abs(emm)),
+                         "mm_max_abs_error": np.max(np.abs(emm)),
+                         "mm_error_T_ge_2.3": np.max(np.abs(emm[compared(MM)[:, 0] >= 2.3])),
+                         "ko_mean_abs_error": np.mean(np.abs(eko)), "ko_max_abs_error": np.max(np.abs(eko)),
+                         "front_speed_T_2.3_3.1": front_speed(T, Z),
+                         "height_mean_error_tau_lt_2": np.nanmean(eh[early]),
+                         "height_mean_error_tau_2_3.44": np.nanmean(eh[late]),
+                         "height_max_abs_error_tau_2_3.44": np.nanmax(np.abs(eh[late])),
+                         "water_depth_mean_error_tau_lt_2": np.nanmean(ehw[early]),
+                         "water_depth_mean_error_tau_2_3.44": np.nanmean(ehw[late]),
+                         "water_volume_change": water[-1] / water[0] - 1.0})
+            curves.append((walls, cells, T, Z, tau, H, H_water))
+            print({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in rows[-1].items()}, flush=True)
+
+    with open(os.path.join(args.figures, "dam_break_openfoam.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    with open(os.path.join(args.figures, "dam_break_openfoam_front.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["walls", "cells_per_a", "T", "Z", "tau", "H", "H_water"])
+        for walls, cells, T, Z, tau, H, H_water in curves:
+            for row in zip(T, Z, tau, H, H_water):
+                w.writerow([walls, cells] + [f"{v:.5f}" for v in row])
+
+    # solidus-sph's fronts (the resolution sweep's curves) against the finest grid of each wall
+    # condition, over T = 1-3.4 at the sweep's snapshots (Martin & Moyce's range).
+    sph = os.path.join(args.figures, "dam_break_front.csv")
+    if os.path.exists(sph):
+        d = np.genfromtxt(sph, delimiter=",", names=True)
+        finest = {walls: max((c for c in curves if c[0] == walls), key=lambda c: c[1]) for walls in args.walls}
+        with open(os.path.join(args.figures, "dam_break_openfoam_vs_sph.csv"), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["sph_cells_per_a", "openfoam_walls", "openfoam_cells_per_a", "mean_difference",
+                        "mean_abs_difference", "max_abs_difference"])
+            for cells in np.unique(d["cells_per_a"]).astype(int):
+                m = (d["cells_per_a"] == cells) & (d["T"] >= 1.0) & (d["T"] <= 3.4)
+                for walls, of_cells, T, Z, *_ in finest.values():
+                    diff = d["Z"][m] / np.interp(d["T"][m], T, Z) - 1.0
+                    w.writerow([cells, walls, of_cells, f"{np.mean(diff):.4f}", f"{np.mean(np.abs(diff)):.4f}",
+                                f"{np.max(np.abs(diff)):.4f}"])
+                    print(f"solidus-sph a/{cells} against interFoam {walls} a/{of_cells}, T = 1-3.4: mean "
+                          f"{100 * np.mean(diff):+.1f} %, mean |difference| {100 * np.mean(np.abs(diff)):.1f} %, "
+                          f"max {100 * np.max(np.abs(diff)):.1f} %")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for walls, cells, T, Z, *_ in curves:
+        ax.plot(T, Z, ls="-" if walls == "slip" else "--", label=f"interFoam, {walls} walls, a/{cells}")
+    if os.path.exists(sph):
+        for cells in (40, 120):
+            m = d["cells_per_a"] == cells
+            if m.any():
+                ax.plot(d["T"][m], d["Z"][m], ":", lw=2, label=f"solidus-sph, dp = a/{cells}")
+    ax.plot(MM[:, 0], MM[:, 1], "ko", label="Martin & Moyce 1952")
+    ax.plot(MM_EARLY[:, 0], MM_EARLY[:, 1], "ko", mfc="none")
+    ax.plot(KO[:, 0], KO[:, 1], "rs", label="Koshizuka & Oka 1996")
+    ax.set_xlim(0, 3.5); ax.set_ylim(0.8, 5)
+    ax.set_xlabel("T = t sqrt(2g/a)"); ax.set_ylabel("Z = x/a")
+    ax.set_title("2D dam break: a volume-of-fluid solver's front")
+    ax.legend(fontsize=7); ax.grid(alpha=0.3)
+    fig.tight_layout(); fig.savefig(os.path.join(args.figures, "dam_break_openfoam.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main()
