@@ -70,6 +70,17 @@ struct FlowTerms {
 
   void row(std::size_t i, std::uint32_t b, std::uint32_t e, float xi, float yi, float zi, bool subset,
            Sums& s) const {
+    // The walls' viscosity factor is the same for every pair: chosen once per row, so that at
+    // the usual factor 1 the loop carries neither its branch nor its multiply.
+    if (cfg.artificial.wall_factor == 1.0f)
+      row_of<false>(i, b, e, xi, yi, zi, subset, s);
+    else
+      row_of<true>(i, b, e, xi, yi, zi, subset, s);
+  }
+
+  template <bool ScaledWalls>
+  void row_of(std::size_t i, std::uint32_t b, std::uint32_t e, float xi, float yi, float zi, bool subset,
+              Sums& s) const {
     using simd::load;
     const PairView& src = subset ? movers : v;  // where the row's particles j are
     const float* X = src.x.data();
@@ -106,7 +117,7 @@ struct FlowTerms {
       const VF rhoj = load<VF>(RHO + j);
       const VF mu = ArtificialViscosity::mu(vr, h * inv_r2eta2);
       VF pi_ij = cfg.artificial.pi(mu, 0.5f * (ci + load<VF>(C + j)), 0.5f * (rhoi + rhoj));
-      if (wall_factor != 1.0f) {  // the same for every pair: a predicted branch
+      if constexpr (ScaledWalls) {
         const VF fluid_j = load<VF>(FL + j);
         pi_ij *= fluid_j + (1.0f - fluid_j) * wall_factor;
       }
