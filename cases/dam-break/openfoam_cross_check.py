@@ -25,7 +25,8 @@ errors, one row per run), <figures>/dam_break_openfoam_front.csv (T, Z, H of eac
 <figures>/dam_break_openfoam.png (the fronts, the experiments, and solidus-sph's a/40 and a/120
 fronts), and <figures>/dam_break_openfoam_vs_sph.csv (each solidus-sph front of the resolution
 sweep, <figures>/dam_break_front.csv, against the finest grid of each wall condition, T = 1-3.4)
-when the sweep's curves are there.
+when the sweep's curves are there. It also prints each run's column height read in bands of
+distance from the wall (--height-bands).
 """
 import argparse
 import csv
@@ -241,13 +242,14 @@ def front_x(alpha, dx):
     return best
 
 
-def column_height(alpha, dx):
-    """Water depth 5-10 mm from the left wall, two ways, each the mean over the cell columns there:
+def column_height(alpha, dx, band=(5.0, 10.0)):
+    """Water depth band[0]-band[1] mm from the left wall (by default 5-10 mm), two ways, each the
+    mean over the cell columns whose centres lie there:
     the top of the water connected to the floor (where the fraction first falls through 0.5 going
     up, linear between centres: what solidus-sph's column_top reads), and the fraction summed
     over the column's cells (all the water above that spot, droplets and film included)."""
     xc = (np.arange(alpha.shape[1]) + 0.5) * dx
-    band = np.nonzero((xc >= 0.005) & (xc <= 0.010))[0]
+    band = np.nonzero((xc >= 1e-3 * band[0]) & (xc <= 1e-3 * band[1]))[0]
     tops = []
     for i in band:
         col = alpha[:, i]
@@ -263,9 +265,10 @@ def write_times(case):
     return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d) and float(d) > 0), key=float)
 
 
-def results(case, nx, ny):
-    """t [s], front x [m], column height [m] two ways (column_height) and the water's volume per
-    metre of depth [m^2], at t = 0 and each write."""
+def results(case, nx, ny, bands):
+    """t [s], front x [m], column height [m] two ways (column_height, 5-10 mm from the wall), the
+    water's volume per metre of depth [m^2], at t = 0 and each write; and the connected column
+    height in each of `bands` (mm from the wall), one array per band."""
     dx = LENGTH / nx
     times = write_times(case)
     t = np.array([0.0] + [float(d) for d in times])
@@ -274,7 +277,8 @@ def results(case, nx, ny):
     X = np.array([front_x(a, dx) for a in alphas])
     h = np.array([column_height(a, dx) for a in alphas])
     water = np.array([a.sum() * dx * dx for a in alphas])
-    return t, X, h[:, 0], h[:, 1], water
+    in_bands = [np.array([column_height(a, dx, b)[0] for a in alphas]) for b in bands]
+    return t, X, h[:, 0], h[:, 1], water, in_bands
 
 
 def main():
@@ -288,9 +292,18 @@ def main():
                     help="wall conditions for the velocity [default slip noSlip]")
     ap.add_argument("--max-courant", type=float, default=0.25,
                     help="largest Courant number of the adaptive step (flow and interface), 1 [default 0.25]")
+    ap.add_argument("--height-bands", nargs="+", default=["0:5", "5:10", "20:25", "40:50"],
+                    help="bands of distance from the left wall, mm (from:to), in which each run's column "
+                         "height is also printed against Martin & Moyce [default 0:5 5:10 20:25 40:50]")
     ap.add_argument("--plot-only", action="store_true",
                     help="do not run OpenFOAM: read the cases already under --out")
     args = ap.parse_args()
+    try:
+        bands = [tuple(float(v) for v in b.split(":")) for b in args.height_bands]
+        if any(len(b) != 2 or b[0] >= b[1] for b in bands):
+            raise ValueError
+    except ValueError:
+        raise SystemExit(f"--height-bands {' '.join(args.height_bands)}: expected from:to pairs in mm, from < to")
     for tool in ("blockMesh", "setFields", "interFoam"):
         if not args.plot_only and shutil.which(tool) is None:
             raise SystemExit(f"{tool}: not found; install OpenFOAM with pipelines/setup-debian.sh --benchmarks")
@@ -315,12 +328,16 @@ def main():
                 wall_time = float(open(os.path.join(case, "wall_time_s")).read())
             # A run stopped early keeps the fields it wrote: its errors cover the points up to
             # its end (end_time_s), NaN after.
-            t, X, h, h_water, water = results(case, nx, ny)
+            t, X, h, h_water, water, in_bands = results(case, nx, ny, bands)
             T, Z, tau, H, H_water = t * T_scale, X / A, t * tau_scale, h / (2 * A), h_water / (2 * A)
             emm, eko = errors(T, Z, MM), errors(T, Z, KO)
             eh = np.interp(MM_HEIGHT[:, 0], tau, H, left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
             ehw = np.interp(MM_HEIGHT[:, 0], tau, H_water, left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
             early, late = MM_HEIGHT[:, 0] < 2.0, MM_HEIGHT[:, 0] >= 2.0
+            for b, hb in zip(bands, in_bands):
+                e = np.interp(MM_HEIGHT[:, 0], tau, hb / (2 * A), left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
+                print(f"{walls} a/{cells}, column height {b[0]:g}-{b[1]:g} mm from the wall: mean error "
+                      f"tau < 2 {100 * np.nanmean(e[early]):+.1f} %, tau = 2-3.44 {100 * np.nanmean(e[late]):+.1f} %")
             rows.append({"walls": walls, "cells_per_a": cells, "cells": nx * ny, "wall_time_s": wall_time,
                          "end_time_s": t[-1],
                          "mm_mean_error": np.mean(emm), "mm_mean_abs_error": np.mean(np.abs(emm)),
