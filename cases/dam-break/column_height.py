@@ -35,7 +35,8 @@ def column_top(x, y, dp, band=(2.0, 4.0)):
 def height_errors(t, top, dp):
     """Relative errors of H (the top of the fluid plus half a spacing: the top of the column,
     not of its particles) at Martin & Moyce's points; NaN at points outside the run's time span
-    (a run of the case to 0.25 s ends at tau = 2.5), rather than the run's last height."""
+    (a run of the case to 0.25 s ends at tau = 2.5), rather than the run's last height. A grid
+    solver's interface is the column's top itself: pass dp = 0."""
     H = (np.asarray(top) + 0.5 * dp) / (2 * A)
     tau = np.asarray(t) * np.sqrt(G / A)
     return np.interp(MM_HEIGHT[:, 0], tau, H, left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0

@@ -26,7 +26,8 @@ errors, one row per run), <figures>/dam_break_openfoam_front.csv (T, Z, H of eac
 fronts), and <figures>/dam_break_openfoam_vs_sph.csv (each solidus-sph front of the resolution
 sweep, <figures>/dam_break_front.csv, against the finest grid of each wall condition, T = 1-3.4)
 when the sweep's curves are there. It also prints each run's column height read in bands of
-distance from the wall (--height-bands).
+distance from the wall (--height-bands), and the front of any other solidus-sph run of the case
+against the finest grids (--sph-checkpoints).
 """
 import argparse
 import csv
@@ -42,6 +43,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from experiments import A, G, KO, MM, MM_EARLY, MM_HEIGHT, compared  # noqa: E402
 from front_vs_resolution import errors, front_speed  # noqa: E402
+from column_height import fluid_snapshots, height_errors  # noqa: E402
 
 LENGTH, HEIGHT = 5 * A, 3 * A  # tank, m
 END_TIME, WRITE_INTERVAL = 0.35, 0.005  # s
@@ -281,6 +283,18 @@ def results(case, nx, ny, bands):
     return t, X, h[:, 0], h[:, 1], water, in_bands
 
 
+def against_finest(T_sph, Z_sph, finest, name):
+    """An SPH front (T, Z) against each wall condition's finest interFoam front over T = 1-3.4
+    (Martin & Moyce's range), at the SPH samples: yields (walls, cells, relative differences)
+    and prints their mean and largest."""
+    m = (T_sph >= 1.0) & (T_sph <= 3.4)
+    for walls, of_cells, T, Z, *_ in finest.values():
+        diff = Z_sph[m] / np.interp(T_sph[m], T, Z) - 1.0
+        print(f"{name} against interFoam {walls} a/{of_cells}, T = 1-3.4: mean {100 * np.mean(diff):+.1f} %, "
+              f"mean |difference| {100 * np.mean(np.abs(diff)):.1f} %, max {100 * np.max(np.abs(diff)):.1f} %")
+        yield walls, of_cells, diff
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True, help="folder for the OpenFOAM cases (created if missing)")
@@ -295,6 +309,9 @@ def main():
     ap.add_argument("--height-bands", nargs="+", default=["0:5", "5:10", "20:25", "40:50"],
                     help="bands of distance from the left wall, mm (from:to), in which each run's column "
                          "height is also printed against Martin & Moyce [default 0:5 5:10 20:25 40:50]")
+    ap.add_argument("--sph-checkpoints", nargs="*", default=[],
+                    help="solidus-sph checkpoints of cases/dam-break/dam-break-2d.ini (any options) whose "
+                         "fronts are also printed against the finest grids [default none]")
     ap.add_argument("--plot-only", action="store_true",
                     help="do not run OpenFOAM: read the cases already under --out")
     args = ap.parse_args()
@@ -331,11 +348,11 @@ def main():
             t, X, h, h_water, water, in_bands = results(case, nx, ny, bands)
             T, Z, tau, H, H_water = t * T_scale, X / A, t * tau_scale, h / (2 * A), h_water / (2 * A)
             emm, eko = errors(T, Z, MM), errors(T, Z, KO)
-            eh = np.interp(MM_HEIGHT[:, 0], tau, H, left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
-            ehw = np.interp(MM_HEIGHT[:, 0], tau, H_water, left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
+            # The interface is the column's top itself: no half spacing to add (dp = 0).
+            eh, ehw = height_errors(t, h, 0.0), height_errors(t, h_water, 0.0)
             early, late = MM_HEIGHT[:, 0] < 2.0, MM_HEIGHT[:, 0] >= 2.0
             for b, hb in zip(bands, in_bands):
-                e = np.interp(MM_HEIGHT[:, 0], tau, hb / (2 * A), left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
+                e = height_errors(t, hb, 0.0)
                 print(f"{walls} a/{cells}, column height {b[0]:g}-{b[1]:g} mm from the wall: mean error "
                       f"tau < 2 {100 * np.nanmean(e[early]):+.1f} %, tau = 2-3.44 {100 * np.nanmean(e[late]):+.1f} %")
             rows.append({"walls": walls, "cells_per_a": cells, "cells": nx * ny, "wall_time_s": wall_time,
@@ -368,23 +385,25 @@ def main():
 
     # solidus-sph's fronts (the resolution sweep's curves) against the finest grid of each wall
     # condition, over T = 1-3.4 at the sweep's snapshots (Martin & Moyce's range).
+    finest = {walls: max((c for c in curves if c[0] == walls), key=lambda c: c[1]) for walls in args.walls}
     sph = os.path.join(args.figures, "dam_break_front.csv")
     if os.path.exists(sph):
         d = np.genfromtxt(sph, delimiter=",", names=True)
-        finest = {walls: max((c for c in curves if c[0] == walls), key=lambda c: c[1]) for walls in args.walls}
         with open(os.path.join(args.figures, "dam_break_openfoam_vs_sph.csv"), "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(["sph_cells_per_a", "openfoam_walls", "openfoam_cells_per_a", "mean_difference",
                         "mean_abs_difference", "max_abs_difference"])
             for cells in np.unique(d["cells_per_a"]).astype(int):
-                m = (d["cells_per_a"] == cells) & (d["T"] >= 1.0) & (d["T"] <= 3.4)
-                for walls, of_cells, T, Z, *_ in finest.values():
-                    diff = d["Z"][m] / np.interp(d["T"][m], T, Z) - 1.0
+                m = d["cells_per_a"] == cells
+                for walls, of_cells, diff in against_finest(d["T"][m], d["Z"][m], finest, f"solidus-sph a/{cells}"):
                     w.writerow([cells, walls, of_cells, f"{np.mean(diff):.4f}", f"{np.mean(np.abs(diff)):.4f}",
                                 f"{np.max(np.abs(diff)):.4f}"])
-                    print(f"solidus-sph a/{cells} against interFoam {walls} a/{of_cells}, T = 1-3.4: mean "
-                          f"{100 * np.mean(diff):+.1f} %, mean |difference| {100 * np.mean(np.abs(diff)):.1f} %, "
-                          f"max {100 * np.max(np.abs(diff)):.1f} %")
+    for path in args.sph_checkpoints:
+        T, Z = [], []
+        for t, x, _ in fluid_snapshots(path):
+            T.append(t * T_scale)
+            Z.append(x.max() / A)
+        list(against_finest(np.array(T), np.array(Z), finest, path))
 
     import matplotlib
     matplotlib.use("Agg")
