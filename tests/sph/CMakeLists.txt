@@ -1,4 +1,5 @@
 add_executable(test_sph
+  test_at_rest.cpp
   test_blowup.cpp
   test_conservation.cpp
   test_dam_break.cpp

@@ -1,5 +1,7 @@
 #pragma once
 // Shared scenes and readers for the SPH tests: small 2D problems that run in seconds.
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -30,6 +32,54 @@ inline SphOptions dam_break_2d(double dp, const std::filesystem::path& out) {
   o.alpha = 0.1;
   o.output = out;
   o.threads = 1;
+  return o;
+}
+
+/// The hydrostatic tank of cases/hydrostatic-tank (2D): water 0.3 m deep in a tank 0.4 m wide,
+/// dp = 0.01 m, c0 = 20 m/s (~10 sqrt(g H)), Fourtakas et al. (2019) density diffusion, which
+/// damps the acoustic noise without diffusing the hydrostatic density gradient.
+inline SphOptions hydrostatic_tank(double h_factor = 1.3) {
+  SphOptions o;
+  o.dimension = 2;
+  o.dp = 0.01;
+  o.h_factor = h_factor;
+  o.fluid_blocks = {"0 0 0.4 0.3"};
+  o.boundary_tanks = {"0 0 0.4 0.4"};
+  o.rho_ref = 1000.0;
+  o.sound_speed = 20.0;
+  o.density_diffusion = "fourtakas";
+  o.threads = 1;
+  return o;
+}
+
+/// Water filling a closed tank (2D: L x H, size[2] unused; 3D: L x W x H) of dynamic boundary
+/// particles: an open tank with a lid plate of as many layers as its walls (the kernel's reach,
+/// ceil(2h / dp)), no gravity. setup_from() starts it hydrostatic, that is at rho_ref; a test
+/// sets the densities of a uniform pressure itself.
+inline SphOptions closed_tank(int dim, std::array<double, 3> size, double dp, double h_factor, double sound_speed) {
+  auto s = [](double v) { return std::to_string(v); };
+  const double L = size[0], W = size[1], H = dim == 2 ? size[1] : size[2];
+  SphOptions o;
+  o.dimension = dim;
+  o.dp = dp;
+  o.h_factor = h_factor;
+  o.rho_ref = 1000.0;
+  o.sound_speed = sound_speed;
+  o.alpha = 0.1;
+  o.threads = 1;
+  o.wall_layers = int(std::ceil(2.0 * h_factor - 1e-9));  // the tank's default: the kernel's reach
+  const double lid = o.wall_layers * dp;
+  if (dim == 2) {
+    o.fluid_blocks = {"0 0 " + s(L) + " " + s(H)};
+    o.boundary_tanks = o.fluid_blocks;
+    o.boundary_plates = {s(-lid) + " " + s(H) + " " + s(L + lid) + " " + s(H + lid)};
+    o.gravity = "0 0";
+  } else {
+    o.fluid_blocks = {"0 0 0 " + s(L) + " " + s(W) + " " + s(H)};
+    o.boundary_tanks = o.fluid_blocks;
+    o.boundary_plates = {s(-lid) + " " + s(-lid) + " " + s(H) + " " + s(L + lid) + " " + s(W + lid) + " " + s(H + lid)};
+    o.gravity = "0 0 0";
+  }
   return o;
 }
 

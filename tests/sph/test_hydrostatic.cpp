@@ -13,20 +13,10 @@ using namespace solidus::sph;
 
 TEST(SphHydrostatic, MidDepthPressureIsRhoGD) {
   solidus::test::TempDir dir;
-  SphOptions o;
-  o.dimension = 2;
-  o.dp = 0.01;
-  o.fluid_blocks = {"0 0 0.4 0.3"};
-  o.boundary_tanks = {"0 0 0.4 0.4"};
-  o.rho_ref = 1000.0;
-  o.sound_speed = 20.0;  // ~10 sqrt(g H)
-  // Fourtakas et al. (2019) density diffusion damps the acoustic noise without diffusing the
-  // hydrostatic density gradient (what it was designed for).
-  o.density_diffusion = "fourtakas";
+  SphOptions o = sphtest::hydrostatic_tank();
   o.end_time = 1.5;
   o.snapshot_interval = 0.02;
   o.output = dir / "tank.h5";
-  o.threads = 1;
   const auto summary = run_sph(o, sphtest::quiet_context());
   EXPECT_NEAR(summary.final_time, 1.5, 1e-3);
 

@@ -250,15 +250,8 @@ TEST_P(SphShearStiffness, DISABLED_ParticlesDisplacedWithoutCompressionStayAtRes
   const ShearCase c = GetParam();
   const double L = 0.2, H = 0.1, dp = 0.0025, U = c.displacement * dp, pi = std::numbers::pi;
   SphOptions o = wave_tank(L, H, dp, c.h_factor);
+  if (!c.gravity) o = sphtest::closed_tank(2, {L, H, 0.0}, dp, c.h_factor, o.sound_speed);  // closed at H by a lid
   o.threads = 2;
-  if (!c.gravity) {  // closed at H by a lid, no gravity
-    o.boundary_tanks = {"0 0 " + std::to_string(L) + " " + std::to_string(H)};
-    o.wall_layers = int(std::ceil(2.0 * c.h_factor - 1e-9));  // the tank's default: the kernel's reach
-    const double lid = o.wall_layers * dp;
-    o.boundary_plates = {std::to_string(-lid) + " " + std::to_string(H) + " " + std::to_string(L + lid) + " " +
-                         std::to_string(H + lid)};
-    o.gravity = "0 0";
-  }
   SphSetup setup = setup_from(o);
   ParticleArrays& p = setup.particles;
   const double rho0 = setup.settings.eos.density(c.p0);
