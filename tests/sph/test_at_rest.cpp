@@ -129,9 +129,9 @@ TEST_P(SphLatticeAtRest, DisplacementGrowsAtTheRateOfTheLinearAnalysis) {
   // The analysis in its units (dp = rho = c0 = 1): the pressure term scales with
   // (p / rho) (m / rho) / (c0^2 dp^dim); m / rho is the particle's volume, dp^dim here to 2 %.
   const double p_scaled = p0 / rho0 * (mass / rho0) / (c0 * c0 * std::pow(dp, c.dim));
-  const auto least = LatticeDynamics(KernelType::wendland_c2, c.dim == 2 ? Lattice::square : Lattice::simple_cubic,
-                                     c.h_factor, p_scaled)
-                         .least(c.dim == 2 ? 48 : 16);
+  const LatticeDynamics dynamics(KernelType::wendland_c2, c.dim == 2 ? Lattice::square : Lattice::simple_cubic,
+                                 c.h_factor, p_scaled);
+  const auto least = dynamics.least(c.dim == 2 ? 48 : 16);
   const double sigma = least.growth_rate(c0, dp);
   // The tank holds N_a particles along each axis, and its walls do not move: its fastest mode
   // is the lattice's under an envelope, sin(pi x / (N dp)) or so, which moves k by pi / N off
@@ -141,17 +141,12 @@ TEST_P(SphLatticeAtRest, DisplacementGrowsAtTheRateOfTheLinearAnalysis) {
   // which this envelope does not fully capture.)
   Eigen::VectorXd k_box = least.k;
   for (int a = 0; a < c.dim; ++a) {
-    const double n = (c.dim == 2 && a == 1 ? size[1] : size[a]) / dp, pi = std::numbers::pi;
+    const double n = size[a] / dp, pi = std::numbers::pi;
     if (std::fabs(k_box[a]) < 1e-9) k_box[a] = pi / n;
     if (std::fabs(k_box[a] - pi) < 1e-9) k_box[a] = pi - pi / n;
   }
   const double lambda_box =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(
-          LatticeDynamics(KernelType::wendland_c2, c.dim == 2 ? Lattice::square : Lattice::simple_cubic, c.h_factor,
-                          p_scaled)
-              .matrix(k_box),
-          Eigen::EigenvaluesOnly)
-          .eigenvalues()[0];
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(dynamics.matrix(k_box), Eigen::EigenvaluesOnly).eigenvalues()[0];
   const double sigma_box = lambda_box < 0 ? std::sqrt(-lambda_box) * c0 / dp : 0.0;
   // The fastest mode, e cos(k.r): D is real for these one-site lattices, so e is real up to a phase.
   const Eigen::VectorXcd unit = least.mode / least.mode.norm();
@@ -182,7 +177,7 @@ TEST_P(SphLatticeAtRest, DisplacementGrowsAtTheRateOfTheLinearAnalysis) {
     lattice_site[p.id[i]] = r;
     // The interior: at least 3 h from every wall, where the lattice is the analysis's.
     bool in = true;
-    for (int a = 0; a < c.dim; ++a) in = in && r[a] > 3 * H && r[a] < (c.dim == 2 && a == 1 ? size[1] : size[a]) - 3 * H;
+    for (int a = 0; a < c.dim; ++a) in = in && r[a] > 3 * H && r[a] < size[a] - 3 * H;
     inside[p.id[i]] = in;
     std::array<double, 3> u{0, 0, 0};
     for (int a = 0; a < c.dim; ++a) u[a] = least.stable() ? 1e-4 * uniform() : 1e-4 * e[a] * std::cos(phase(r));
