@@ -146,9 +146,6 @@ class LatticeDynamics {
     }
   }
 
-  int dim() const { return g_.dim(); }
-  std::size_t neighbours_per_cell() const { return neighbours_.size(); }
-
   /// D(k): the acceleration of the mode u e^{i k.r} is -D(k) u (u stacked by sublattice).
   Eigen::MatrixXcd matrix(const Eigen::VectorXd& k) const {
     const int d = g_.dim(), nb = int(g_.basis.rows());

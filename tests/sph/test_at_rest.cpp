@@ -145,9 +145,10 @@ TEST_P(SphLatticeAtRest, DisplacementGrowsAtTheRateOfTheLinearAnalysis) {
     if (std::fabs(k_box[a]) < 1e-9) k_box[a] = pi / n;
     if (std::fabs(k_box[a] - pi) < 1e-9) k_box[a] = pi - pi / n;
   }
-  const double lambda_box =
+  lattice::LeastStiffness box;
+  box.lambda =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(dynamics.matrix(k_box), Eigen::EigenvaluesOnly).eigenvalues()[0];
-  const double sigma_box = lambda_box < 0 ? std::sqrt(-lambda_box) * c0 / dp : 0.0;
+  const double sigma_box = box.growth_rate(c0, dp);
   // The fastest mode, e cos(k.r): D is real for these one-site lattices, so e is real up to a phase.
   const Eigen::VectorXcd unit = least.mode / least.mode.norm();
   const Eigen::VectorXd e = unit.real().norm() > 0.5 ? Eigen::VectorXd(unit.real()) : Eigen::VectorXd(unit.imag());
