@@ -1,7 +1,12 @@
 #include "cli/tool.hpp"
 
+#include <hdf5.h>
+
 #include <algorithm>
+#include <cmath>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -10,13 +15,98 @@
 
 namespace solidus::cli {
 
+namespace {
+
+// The --config file named on the command line, if any ("--config F" or "--config=F").
+std::string config_file_in(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--config" && i + 1 < argc) return argv[i + 1];
+    if (a.rfind("--config=", 0) == 0) return a.substr(9);
+  }
+  return {};
+}
+
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// What CLI11 lets through silently in a config file, refused with the file and line: a key
+// given twice (CLI11 keeps the first and drops the rest, a repeated option's values too), a
+// line that is not "key = value", a [section] (our options have none), binary content, and a
+// list over several lines; and a key that names no option, whose CLI11 error (with
+// allow_config_extras(error)) does not name the file.
+void check_config_file(const std::string& file, const CLI::App& app) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return;  // CLI11 reports a missing file
+  std::map<std::string, int> first_line;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string where = file + ":" + std::to_string(number) + ": ";
+    if (line.find('\0') != std::string::npos)
+      throw InputError(file + ": not a text file of 'key = value' lines");
+    const std::string t = trimmed(line);
+    if (t.empty() || t[0] == '#' || t[0] == ';') continue;
+    if (t[0] == '[')
+      throw InputError(where + "sections are not used; write the options as 'key = value' lines");
+    const auto eq = t.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError(where + "expected 'key = value', got '" + t + "'");
+    const std::string key = trimmed(t.substr(0, eq));
+    const std::string value = trimmed(t.substr(eq + 1));
+    if (!app.get_option_no_throw("--" + key) && !app.get_option_no_throw(key))  // an option, or a positional
+      throw InputError(where + "unknown option '" + key + "' (see --help)");
+    if (!value.empty() && value[0] == '[' && value.back() != ']')  // CLI11 reads a list on one line only
+      throw InputError(where + "a list must be written on one line: " + key + " = [\"a\", \"b\"]");
+    if (auto [it, fresh] = first_line.emplace(key, number); !fresh)
+      throw InputError(where + "'" + key + "' is set again (first at line " + std::to_string(it->second) +
+                       "); a repeatable option takes a list: " + key + " = [\"a\", \"b\"]");
+  }
+}
+
+// An option given an empty value ("--threshold-C ''", "dp = \"\"") would be read as 0 or as
+// nothing: refused, so that no option is ever set by accident.
+void refuse_empty_values(const CLI::App& app) {
+  for (const CLI::Option* opt : app.get_options()) {
+    if (opt->count() == 0 || opt->get_expected_min() == 0) continue;  // not given, or a flag
+    for (const auto& r : opt->results())
+      if (trimmed(r).empty()) throw InputError(opt->get_name() + ": empty value (see --help)");
+  }
+}
+
+// The resolved configuration as it is stored in a checkpoint, written so that `--config` can
+// run it again: options with no value (an empty path or list) are left out, since CLI11 would
+// read `x=""` as a value.
+std::string rerunnable_config(const CLI::App& app) {
+  std::istringstream in(app.config_to_str(true, false));
+  std::string out, line;
+  while (std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) {
+      const std::string value = line.substr(eq + 1);
+      if (value == "\"\"" || value == "\"[]\"" || value == "[]") continue;
+    }
+    out += line + '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
 int run_tool(int argc, char** argv, const ToolInfo& info,
              const std::function<void(CLI::App&)>& add_options,
              const std::function<void(const ToolContext&)>& run) {
+  // A file that HDF5 failed to write (disk full) makes its exit-time clean-up crash; every
+  // file is closed explicitly, so the tool does without it.
+  H5dont_atexit();
   CLI::App app(info.description, info.name);
   app.option_defaults()->always_capture_default();
   app.get_formatter()->column_width(40);
   app.set_config("--config", "", "Read options from an INI/TOML file (the command line wins)");
+  app.allow_config_extras(CLI::config_extras_mode::error);
   app.set_version_flag("--version", info.name + " " + version() + " (" + source_revision() + ")");
   bool quiet = false, debug = false;
   app.add_flag("--quiet,-q", quiet, "No progress messages on stderr");
@@ -24,17 +114,22 @@ int run_tool(int argc, char** argv, const ToolInfo& info,
   add_options(app);
 
   try {
+    if (const std::string file = config_file_in(argc, argv); !file.empty()) check_config_file(file, app);
     app.parse(argc, argv);
+    refuse_empty_values(app);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --version
     std::cerr << info.name << ": " << e.what() << " (see --help)\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << info.name << ": " << e.what() << '\n';
     return 2;
   }
 
   install_interrupt_handlers();
   Progress progress(quiet);
   progress.set_prefix(info.name);
-  ToolContext ctx{info.name, app.config_to_str(true, false), quiet, &progress};
+  ToolContext ctx{info.name, rerunnable_config(app), quiet, &progress};
   if (debug) {
     run(ctx);
     return 0;
@@ -60,6 +155,42 @@ int run_tool(int argc, char** argv, const ToolInfo& info,
   }
 }
 
+namespace {
+std::map<std::string, std::string> config_map(const std::string& config) {
+  std::map<std::string, std::string> m;
+  std::istringstream in(config);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto eq = line.find('=');
+    if (eq == std::string::npos || line.empty() || line[0] == '#') continue;
+    m[trimmed(line.substr(0, eq))] = trimmed(line.substr(eq + 1));
+  }
+  return m;
+}
+}  // namespace
+
+std::optional<std::string> config_value(const std::string& config, const std::string& key) {
+  const auto m = config_map(config);
+  if (auto it = m.find(key); it != m.end()) return it->second;
+  return std::nullopt;
+}
+
+void check_resumed_options(const std::string& stored, const std::string& current,
+                           const std::set<std::string>& may_change, const std::string& resume_file) {
+  if (current.empty()) return;
+  const auto before = config_map(stored), now = config_map(current);
+  for (const auto& [key, value] : now) {
+    if (may_change.count(key)) continue;
+    const auto it = before.find(key);
+    if (it == before.end() || it->second == value) continue;
+    std::string allowed;
+    for (const auto& k : may_change)
+      if (k != "quiet" && k != "debug") allowed += (allowed.empty() ? "--" : ", --") + k;
+    throw InputError("--resume " + resume_file + ": the run was made with " + key + "=" + it->second + ", this one has " +
+                     key + "=" + value + "; a resumed run keeps its options (only " + allowed + " may change)");
+  }
+}
+
 Eigen::Vector3d parse_point(const std::string& text, const std::string& option) {
   std::string s = text;
   std::replace(s.begin(), s.end(), ',', ' ');
@@ -71,28 +202,37 @@ Eigen::Vector3d parse_point(const std::string& text, const std::string& option) 
   return x;
 }
 
-CLI::Validator positive() {
+namespace {
+// A validator on the number an option's text parses to: `ok` decides, `expected` is the message.
+CLI::Validator number_check(bool (*ok)(double), const std::string& expected, const std::string& name) {
   return CLI::Validator(
-      [](std::string& s) -> std::string {
+      [ok, expected](std::string& s) -> std::string {
         try {
-          if (std::stod(s) > 0) return {};
+          std::size_t used = 0;
+          const double v = std::stod(s, &used);
+          if (used == s.size() && std::isfinite(v) && ok(v)) return {};
         } catch (const std::exception&) {
         }
-        return "expected a number > 0, got '" + s + "'";
+        return "expected " + expected + ", got '" + s + "'";
       },
-      "> 0");
+      name);
+}
+}  // namespace
+
+CLI::Validator positive() {
+  return number_check([](double v) { return v > 0; }, "a finite number > 0", "> 0");
 }
 
 CLI::Validator non_negative() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        try {
-          if (std::stod(s) >= 0) return {};
-        } catch (const std::exception&) {
-        }
-        return "expected a number >= 0, got '" + s + "'";
-      },
-      ">= 0");
+  return number_check([](double v) { return v >= 0; }, "a finite number >= 0", ">= 0");
+}
+
+CLI::Validator finite() {
+  return number_check([](double) { return true; }, "a finite number", "finite");
+}
+
+CLI::Validator celsius() {
+  return number_check([](double v) { return v >= -273.15; }, "a temperature in degC >= -273.15", ">= -273.15 degC");
 }
 
 }  // namespace solidus::cli

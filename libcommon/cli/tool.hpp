@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <optional>
+#include <set>
 #include <string>
 
 #include "core/progress.hpp"
@@ -38,11 +40,24 @@ int run_tool(int argc, char** argv, const ToolInfo& info,
              const std::function<void(CLI::App&)>& add_options,
              const std::function<void(const ToolContext&)>& run);
 
+// The value of `key` in a configuration as ToolContext::config holds it ("key=value" lines;
+// strings keep their quotes); nullopt when the key is absent.
+std::optional<std::string> config_value(const std::string& config, const std::string& key);
+
+// Refuses (InputError) a --resume whose options differ from those of the run it continues:
+// `stored` is that checkpoint's config attribute, `current` this run's configuration. Keys
+// in `may_change` (the output, the end of the run, threads) are not compared, nor keys only
+// one of the two has. An empty `current` (the stage called as a library) checks nothing.
+void check_resumed_options(const std::string& stored, const std::string& current,
+                           const std::set<std::string>& may_change, const std::string& resume_file);
+
 // A point option "x,y,z" (or "x y z") in metres; InputError naming `option` otherwise.
 Eigen::Vector3d parse_point(const std::string& text, const std::string& option);
 
-// CLI11 validators for common physical options.
-CLI::Validator positive();     // > 0
-CLI::Validator non_negative(); // >= 0
+// CLI11 validators for common physical options; each refuses inf and nan.
+CLI::Validator positive();      // finite, > 0
+CLI::Validator non_negative();  // finite, >= 0
+CLI::Validator finite();        // any finite number
+CLI::Validator celsius();       // a temperature in degC: finite, >= -273.15
 
 }  // namespace solidus::cli

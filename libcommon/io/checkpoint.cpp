@@ -21,6 +21,7 @@ std::vector<double> unit_dimension(const std::string& unit) {
   if (unit == "m/s") return {1, 0, -1, 0, 0, 0, 0};
   if (unit == "m/s^2") return {1, 0, -2, 0, 0, 0, 0};
   if (unit == "kg") return {0, 1, 0, 0, 0, 0, 0};
+  if (unit == "kg/m") return {-1, 1, 0, 0, 0, 0, 0};
   if (unit == "kg/m^3") return {-3, 1, 0, 0, 0, 0, 0};
   if (unit == "J/kg") return {2, 0, -2, 0, 0, 0, 0};
   if (unit == "K") return {0, 0, 0, 0, 1, 0, 0};
@@ -75,7 +76,10 @@ void write_vector_record(h5::File& f, const std::string& path, const std::vector
   f.set_attr(path, "timeOffset", 0.0);
 }
 
-void write_particles(h5::File& f, const std::string& base, const particles::ParticleSet& p) {
+// Mass per unit of the run's measure: kg in 3D, kg per metre of depth in 2D.
+const char* mass_unit(int dimension) { return dimension == 2 ? "kg/m" : "kg"; }
+
+void write_particles(h5::File& f, const std::string& base, const particles::ParticleSet& p, int dimension) {
   p.validate(f.where(base));
   const auto n = static_cast<std::int64_t>(p.size());
   f.ensure_group(base);
@@ -92,7 +96,7 @@ void write_particles(h5::File& f, const std::string& base, const particles::Part
   f.set_attr(base + "/positionOffset", "unitDimension", unit_dimension("m"));
   f.set_attr(base + "/positionOffset", "timeOffset", 0.0);
   write_vector_record(f, base + "/velocity", p.vx, p.vy, p.vz, "m/s");
-  write_scalar_record(f, base + "/mass", p.mass, "kg");
+  write_scalar_record(f, base + "/mass", p.mass, mass_unit(dimension));
   write_scalar_record(f, base + "/density", p.density, "kg/m^3");
   write_scalar_record(f, base + "/enthalpy", p.enthalpy, "J/kg");
   write_scalar_record(f, base + "/temperature", p.temperature, "K");
@@ -147,11 +151,15 @@ CheckpointWriter::CheckpointWriter(AtomicOutput output, std::unique_ptr<h5::File
     : output_(std::move(output)), file_(std::move(file)) {}
 
 CheckpointWriter::CheckpointWriter(const fs::path& target, const Header& header)
-    : output_(target) {
+    : output_(target), dimension_(header.dimension) {
   for (const auto& in : header.inputs)
     if (fs::exists(in) && fs::exists(target) && fs::equivalent(in, target))
       throw InputError(target.string() + ": output would overwrite its own input");
-  file_ = std::make_unique<h5::File>(h5::File::create(output_.temporary()));
+  try {
+    file_ = std::make_unique<h5::File>(h5::File::create(output_.temporary()));
+  } catch (const RunError&) {  // named by the target: the temporary file's name means nothing to the user
+    throw RunError(target.string() + ": cannot create a file in its directory");
+  }
   write_header(header);
 }
 
@@ -167,13 +175,19 @@ std::unique_ptr<CheckpointWriter> CheckpointWriter::append(const fs::path& exist
   fs::copy_file(existing, out.temporary(), fs::copy_options::overwrite_existing);
   auto file = std::make_unique<h5::File>(h5::File::open_rw(out.temporary()));
   std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(std::move(out), std::move(file)));
+  w->dimension_ = header.dimension;
   w->file().set_attr("/", "config", header.config);
   w->file().set_attr("/", "status", std::string("incomplete"));
   return w;
 }
 
 CheckpointWriter::~CheckpointWriter() {
-  if (file_) file_->close();  // AtomicOutput then removes the uncommitted temporary file
+  // AtomicOutput then removes the uncommitted temporary file; a close that fails here has
+  // nothing left to save.
+  try {
+    if (file_) file_->close();
+  } catch (const std::exception&) {
+  }
 }
 
 void CheckpointWriter::write_header(const Header& h) {
@@ -186,6 +200,7 @@ void CheckpointWriter::write_header(const Header& h) {
   f.set_attr("/", "source_revision", source_revision());
   f.set_attr("/", "config", h.config);
   f.set_attr("/", "status", std::string("incomplete"));
+  f.set_attr("/", "dimension", std::int64_t{h.dimension});
   // openPMD 1.1 base standard attributes (particles only; the FE mesh lives beside /data).
   f.set_attr("/", "openPMD", std::string("1.1.0"));
   f.set_attr("/", "openPMDextension", std::int64_t{0});
@@ -272,7 +287,7 @@ void CheckpointWriter::write_snapshot(const Snapshot& s) {
   };
   write_fields(s.nodal, "nodal", "/mesh/nodes");
   write_fields(s.element, "element", "/mesh/tetrahedra");
-  for (const auto& [species, p] : s.particles) write_particles(f, base + "/particles/" + species, p);
+  for (const auto& [species, p] : s.particles) write_particles(f, base + "/particles/" + species, p, dimension_);
 }
 
 void CheckpointWriter::write_series(const std::string& name, const Series& s) {
@@ -308,13 +323,24 @@ void CheckpointWriter::write_state(const std::string& solver, const SolverState&
 
 void CheckpointWriter::set_status(const std::string& status) { file_->set_attr("/", "status", status); }
 
-void CheckpointWriter::flush() { file_->flush(); }
+void CheckpointWriter::flush() {
+  try {
+    file_->flush();
+  } catch (const RunError&) {  // the temporary file's name would mean nothing to the user
+    throw RunError(output_.target().string() + ": cannot write checkpoint (disk full or file-size limit?)");
+  }
+}
 
 void CheckpointWriter::commit() {
   if (file_->attr_string("/", "status") == "incomplete") set_status("complete");
   const std::string xmf = xdmf_for(*file_, output_.target().filename().string());
-  file_->flush();
-  file_->close();
+  try {
+    file_->flush();
+    file_->close();
+  } catch (const RunError&) {  // nothing is renamed: the target keeps what it held
+    throw RunError(output_.target().string() + ": cannot write checkpoint (disk full or file-size limit?); "
+                   "nothing was written in its place");
+  }
   output_.commit();
   write_text_atomically(fs::path(output_.target().string() + ".xmf"), xmf);
 }
@@ -337,7 +363,16 @@ CheckpointReader::CheckpointReader(const fs::path& path, const std::set<Stage>& 
                      std::to_string(schema_version));
   for (const char* a : {"stage", "tool", "tool_version", "source_revision", "config", "status"})
     if (!file_.has_attr("/", a)) throw InputError(where + "missing root attribute '" + a + "'");
-  stage_ = stage_from_string(file_.attr_string("/", "stage"));
+  try {
+    stage_ = stage_from_string(file_.attr_string("/", "stage"));
+  } catch (const InputError& e) {
+    throw InputError(where + "root attribute 'stage': " + e.what());
+  }
+  if (file_.has_attr("/", "dimension")) {
+    const auto d = file_.attr_int("/", "dimension");
+    if (d != 2 && d != 3) throw InputError(where + "root attribute 'dimension' is " + std::to_string(d) + ", expected 2 or 3");
+    dimension_ = int(d);
+  }
   if (!accepted.empty() && !accepted.count(stage_)) {
     std::string names;
     for (Stage s : accepted) names += (names.empty() ? "" : " or ") + to_string(s);
@@ -379,6 +414,10 @@ mesh::TetMesh CheckpointReader::read_mesh() const {
   mesh::TetMesh m;
   h5::Shape s;
   const auto xyz = file_.read_doubles("/mesh/nodes", {h5::any, 3}, &s);
+  if (!file_.has_attr("/mesh/nodes", "unit") || file_.attr_string("/mesh/nodes", "unit") != "m")
+    throw InputError(file_.where("/mesh/nodes") + "unit is '" +
+                     (file_.has_attr("/mesh/nodes", "unit") ? file_.attr_string("/mesh/nodes", "unit") : std::string("none")) +
+                     "', expected 'm'");
   m.nodes.resize(static_cast<std::size_t>(s[0]));
   for (std::size_t i = 0; i < m.nodes.size(); ++i) m.nodes[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
   const auto tets = file_.read_int32("/mesh/tetrahedra", {h5::any, 4}, &s);
@@ -480,6 +519,23 @@ Snapshot CheckpointReader::read_snapshot(std::int64_t step) const {
 particles::ParticleSet CheckpointReader::read_particles(std::int64_t step, const std::string& species) const {
   const std::string base = step_path(resolve_step(step)) + "/particles/" + species;
   if (!file_.exists(base)) throw InputError(file_.where(base) + "missing particle species '" + species + "'");
+  // A record in other units (mm, degC) would be read as SI and give a wrong result silently.
+  auto expect_unit = [&](const std::string& path, const std::string& unit) {
+    if (!file_.exists(path)) return;  // read_doubles names the missing dataset
+    if (!file_.has_attr(path, "unit"))
+      throw InputError(file_.where(path) + "no 'unit' attribute, expected '" + unit + "'");
+    const auto found = file_.attr_string(path, "unit");
+    if (found != unit) throw InputError(file_.where(path) + "unit is '" + found + "', expected '" + unit + "'");
+  };
+  for (const char* c : {"x", "y", "z"}) {
+    expect_unit(base + "/position/" + c, "m");
+    expect_unit(base + "/velocity/" + c, "m/s");
+  }
+  expect_unit(base + "/mass", mass_unit(dimension_));
+  expect_unit(base + "/density", "kg/m^3");
+  expect_unit(base + "/enthalpy", "J/kg");
+  expect_unit(base + "/temperature", "K");
+  expect_unit(base + "/smoothing_length", "m");
   particles::ParticleSet p;
   h5::Shape s;
   p.x = file_.read_doubles(base + "/position/x", {h5::any}, &s);

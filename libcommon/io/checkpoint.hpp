@@ -51,6 +51,8 @@ struct Header {
   std::string tool;                         // e.g. "solidus-heat"
   std::string config;                       // complete resolved configuration (CLI11 INI text)
   std::vector<std::filesystem::path> inputs;  // input checkpoints read by the stage
+  // 2 for a run in the x-y plane (SPH scenes): its particle masses are per metre of depth.
+  int dimension = 3;
 };
 
 // A nodal or element field: `components` values per entity, row-major.
@@ -103,7 +105,6 @@ class CheckpointWriter {
   ~CheckpointWriter();
 
   void write_mesh(const mesh::TetMesh& mesh);
-  // Copies the mesh (and nothing else) from a reader's file (seed/sph carry the mesh forward).
   void write_snapshot(const Snapshot& snapshot);
   void write_series(const std::string& name, const Series& series);  // replaces an existing one
   void write_state(const std::string& solver, const SolverState& state);  // replaces
@@ -122,6 +123,7 @@ class CheckpointWriter {
   void write_header(const Header& header);
   AtomicOutput output_;
   std::unique_ptr<h5::File> file_;
+  int dimension_ = 3;
 };
 
 struct StepInfo {
@@ -140,6 +142,7 @@ class CheckpointReader {
 
   const std::filesystem::path& path() const { return file_.path(); }
   Stage stage() const { return stage_; }
+  int dimension() const { return dimension_; }  // the root attribute; 3 for files written before it
   std::string tool() const;
   std::string tool_version() const;
   std::string source_revision() const;
@@ -171,6 +174,7 @@ class CheckpointReader {
  private:
   h5::File file_;
   Stage stage_ = Stage::mesh;
+  int dimension_ = 3;
   mutable std::optional<std::size_t> node_count_, tet_count_;
 };
 

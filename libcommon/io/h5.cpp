@@ -151,7 +151,16 @@ File File::open_rw(const fs::path& path) {
   return File(Handle(id), path);
 }
 
-void File::flush() { H5Fflush(id(), H5F_SCOPE_GLOBAL); }
+void File::flush() {
+  if (H5Fflush(id(), H5F_SCOPE_GLOBAL) < 0)
+    throw RunError(path_.string() + ": cannot write HDF5 file (disk full or file-size limit?)");
+}
+
+void File::close() {
+  if (!handle_.valid()) return;
+  if (H5Fclose(handle_.release()) < 0)
+    throw RunError(path_.string() + ": cannot write HDF5 file (disk full or file-size limit?)");
+}
 
 std::string File::where(const std::string& object) const {
   return path_.string() + ": " + object + ": ";

@@ -26,6 +26,12 @@ class Handle {
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
   void reset();
+  // Gives up ownership: the caller closes the id (and can check that the close succeeded).
+  hid_t release() {
+    const hid_t id = id_;
+    id_ = H5I_INVALID_HID;
+    return id;
+  }
 
  private:
   hid_t id_ = H5I_INVALID_HID;
@@ -47,8 +53,10 @@ class File {
 
   const std::filesystem::path& path() const { return path_; }
   hid_t id() const { return handle_.get(); }
+  // Both throw RunError when HDF5 cannot write what it holds (a full disk, a file-size limit):
+  // a write that fails often shows only here, when the cached data reaches the file.
   void flush();
-  void close() { handle_.reset(); }
+  void close();
 
   bool exists(const std::string& object_path) const;  // groups or datasets; intermediate groups allowed missing
   bool is_group(const std::string& object_path) const;

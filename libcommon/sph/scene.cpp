@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <limits>
 
 #include "core/error.hpp"
@@ -18,6 +20,17 @@ int up_axis(const std::array<double, 3>& g, int dim) {
 
 namespace {
 
+// More particles than this would not fit in the machine's memory (about 250 B each with the
+// solver's arrays): refused before anything is allocated.
+constexpr double max_particles = 5e7;
+
+// The volume two boxes share (0 when they only touch).
+double shared_volume(const Box& a, const Box& b, int dim) {
+  double v = 1.0;
+  for (int k = 0; k < dim; ++k) v *= std::max(0.0, std::min(a.hi[k], b.hi[k]) - std::max(a.lo[k], b.lo[k]));
+  return v;
+}
+
 std::array<long, 3> lattice_count(const Box& b, double dp, int dim, const char* what) {
   std::array<long, 3> n{1, 1, 1};
   for (int a = 0; a < dim; ++a) {
@@ -31,15 +44,16 @@ std::array<long, 3> lattice_count(const Box& b, double dp, int dim, const char* 
 }
 
 void add(ParticleArrays& p, double x, double y, double z, double m, double rho, std::int8_t kind,
-         std::int32_t motion) {
+         std::int32_t motion, double temperature) {
   p.x.push_back(x);
   p.y.push_back(y);
   p.z.push_back(z);
   p.x_ref.push_back(x);
   p.y_ref.push_back(y);
   p.z_ref.push_back(z);
-  for (auto* a : {&p.vx, &p.vy, &p.vz, &p.vx_prev, &p.vy_prev, &p.vz_prev, &p.temperature, &p.enthalpy})
+  for (auto* a : {&p.vx, &p.vy, &p.vz, &p.vx_prev, &p.vy_prev, &p.vz_prev, &p.enthalpy})
     a->push_back(0.0);
+  p.temperature.push_back(temperature);
   p.rho.push_back(rho);
   p.rho_prev.push_back(rho);
   p.mass.push_back(m);
@@ -62,6 +76,57 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
   const int layers = spec.wall_layers > 0 ? spec.wall_layers : int(std::ceil(2.0 * h / dp - 1e-9));
   ParticleArrays p;
   if (spec.fluid_blocks.empty()) throw InputError("--fluid-block: at least one fluid block is needed");
+  // The scene is built against gravity: its tanks open upwards, hydrostatic depth counts down.
+  if (gravity[up] > 0.0)
+    throw InputError("--gravity: a scene needs gravity along -x, -y" + std::string(dim == 3 ? " or -z" : "") +
+                     " (its largest component negative)");
+
+  // Bodies that overlap would put particles on top of one another. A tank's walls fill the
+  // box `layers` lattice layers around its inner box, less the inner box, open at the top.
+  struct Body {
+    Box box;
+    std::string name;
+  };
+  std::vector<Body> solids;  // fluid blocks and plates
+  for (std::size_t q = 0; q < spec.fluid_blocks.size(); ++q) {
+    Box b = spec.fluid_blocks[q];
+    b.lo[up] += spec.drop_height;
+    b.hi[up] += spec.drop_height;
+    solids.push_back({b, "--fluid-block " + std::to_string(q)});
+  }
+  for (std::size_t q = 0; q < spec.boundary_plates.size(); ++q)
+    solids.push_back({spec.boundary_plates[q], "--boundary-plate " + std::to_string(q)});
+  const double tolerance = 1e-6 * std::pow(dp, dim);
+  for (std::size_t a = 0; a < solids.size(); ++a)
+    for (std::size_t b = a + 1; b < solids.size(); ++b)
+      if (shared_volume(solids[a].box, solids[b].box, dim) > tolerance)
+        throw InputError(solids[b].name + " overlaps " + solids[a].name + " (their particles would coincide)");
+  double count = 0.0;
+  for (const Body& s : solids) {
+    double n = 1.0;
+    for (int k = 0; k < dim; ++k) n *= std::max(1.0, std::round((s.box.hi[k] - s.box.lo[k]) / dp));
+    count += n;
+  }
+  for (std::size_t t = 0; t < spec.boundary_tanks.size(); ++t) {
+    Box outer = spec.boundary_tanks[t];
+    for (int k = 0; k < dim; ++k) {
+      outer.lo[k] -= layers * dp;
+      if (k != up) outer.hi[k] += layers * dp;
+    }
+    double n = 1.0;
+    for (int k = 0; k < dim; ++k) n *= std::round((outer.hi[k] - outer.lo[k]) / dp);
+    count += n;
+    for (const Body& s : solids)
+      if (shared_volume(s.box, outer, dim) - shared_volume(s.box, spec.boundary_tanks[t], dim) > tolerance)
+        throw InputError(s.name + " overlaps the walls of --boundary-tank " + std::to_string(t) +
+                         " (its inner box is what the fluid may fill)");
+  }
+  if (count > max_particles) {
+    char b[160];
+    std::snprintf(b, sizeof b, "--dp %g: the scene would have %.3g particles, more than the %.0e that fit in memory",
+                  dp, count, max_particles);
+    throw InputError(b);
+  }
 
   for (const Box& b : spec.fluid_blocks) {
     const auto n = lattice_count(b, dp, dim, "--fluid-block");
@@ -74,7 +139,7 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
           // Hydrostatic start: p = rho_ref g depth below the block's top, rho from Tait.
           const double rho = spec.hydrostatic ? eos.density(eos.rho_ref * g * (top - r[up])) : eos.rho_ref;
           r[up] += spec.drop_height;
-          add(p, r[0], r[1], r[2], mass, rho, kind_fluid, -1);
+          add(p, r[0], r[1], r[2], mass, rho, kind_fluid, -1, spec.temperature);
           const std::size_t last = p.size() - 1;
           p.vx[last] = p.vx_prev[last] = spec.velocity[0];
           p.vy[last] = p.vy_prev[last] = spec.velocity[1];
@@ -109,7 +174,7 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
           if (inside) continue;
           const double x = b.lo[0] + (double(i) + 0.5) * dp, y = b.lo[1] + (double(j) + 0.5) * dp,
                        z = dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0;
-          add(p, x, y, z, mass, wall_density(x, y, z), kind_boundary, -1);
+          add(p, x, y, z, mass, wall_density(x, y, z), kind_boundary, -1, spec.temperature);
         }
   }
 
@@ -130,7 +195,7 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
         for (long i = 0; i < n[0]; ++i)
           add(p, b.lo[0] + (double(i) + 0.5) * dp, b.lo[1] + (double(j) + 0.5) * dp,
               dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0, mass, eos.rho_ref, kind_boundary,
-              plate_motion[q]);
+              plate_motion[q], spec.temperature);
   }
   move_boundaries(p, motions, 0.0);
   return p;

@@ -31,13 +31,18 @@ struct SceneSpec {
   double drop_height = 0.0;                 // m, fluid blocks start this far above (against gravity)
   bool hydrostatic = true;                  // initial fluid (and tank wall) density from rho g depth
   std::vector<PlateMotion> plate_motions;
+  // K, carried by every particle unchanged: the flow stage solves no heat equation. Enthalpy
+  // is left 0 (a scene names no material to compute it from).
+  double temperature = 293.15;
 };
 
 /// The up axis: opposite to the largest gravity component (y in 2D, z in 3D by default).
 int up_axis(const std::array<double, 3>& gravity, int dim);
 
 /// Builds the particles; ids are 0..N-1 in build order (fluid first). Returns the motions
-/// table the particles' `motion` index refers to.
+/// table the particles' `motion` index refers to. InputError for gravity with its largest
+/// component positive, for bodies that overlap (fluid blocks, plates and tank walls), and for
+/// more particles than fit in memory.
 ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
                            const std::array<double, 3>& gravity, std::vector<PrescribedMotion>& motions);
 

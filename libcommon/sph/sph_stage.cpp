@@ -3,11 +3,13 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -29,17 +31,21 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
                  "particles are held fixed as boundary particles")
       ->check(CLI::ExistingFile)->group(io);
   app.add_option("--resume", o.resume,
-                 "Continue the run stored in this SPH checkpoint from its last snapshot (same options; "
-                 "a larger --end-time or --max-steps); the output then holds the whole run")
+                 "Continue the run stored in this SPH checkpoint from its last snapshot (the same options but for "
+                 "a larger --end-time or --max-steps, --threads, --pair-loop and --timing: others are refused); "
+                 "the output then holds the whole run")
       ->check(CLI::ExistingFile)->group(io);
-  app.add_option("--species", o.species, "Particle species name [default: fluid for a scene, steel for --input]")
+  app.add_option("--species", o.species,
+                 "Particle species name, letters, digits, '_', '-' or '.' [default: fluid for a scene, steel for --input]")
       ->group(io);
 
   auto* sc = "Scene (when no --input)";
   app.add_option("--dimension", o.dimension, "2 (x-y plane, z = 0) or 3")->check(CLI::IsMember({2, 3}))
       ->capture_default_str()->group(sc);
   app.add_option("--dp", o.dp, "Particle spacing [m]")->check(cli::positive())->capture_default_str()->group(sc);
-  app.add_option("--h-factor", o.h_factor, "Smoothing length h = h-factor * dp [1]")->check(cli::positive())
+  app.add_option("--h-factor", o.h_factor,
+                 "Smoothing length h = h-factor * dp [1], above 0.5 (the support 2h must reach the nearest neighbour)")
+      ->check(cli::positive())
       ->capture_default_str()->group(sc);
   app.add_option("--fluid-block", o.fluid_blocks,
                  "Fluid block \"x0 y0 [z0] x1 y1 [z1]\" [m], filled on the dp lattice; repeatable")->group(sc);
@@ -53,8 +59,12 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
                  "Prescribed motion of a plate \"index vx vy vz ax ay az f\": r = r0 + v t + A sin(2 pi f t) "
                  "[m/s, m, Hz]; repeatable")->group(sc);
   app.add_option("--wall-layers", o.wall_layers, "Layers of tank wall particles [1] (0: ceil(2h/dp))")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(sc);
+      ->check(cli::non_negative())->capture_default_str()->group(sc);
   app.add_option("--velocity", o.velocity, "Initial fluid velocity \"vx vy [vz]\" [m/s]")->capture_default_str()->group(sc);
+  app.add_option("--temperature-C", o.temperature_C,
+                 "Temperature of the scene's particles [degC], carried unchanged (this stage solves no heat "
+                 "equation; their enthalpy is written as 0)")
+      ->check(cli::celsius())->capture_default_str()->group(sc);
   app.add_option("--drop-height", o.drop_height,
                  "Fluid blocks start this far above their given position, against gravity [m]")
       ->check(cli::non_negative())->capture_default_str()->group(sc);
@@ -99,15 +109,15 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
   app.add_option("--integrator", o.integrator, "verlet (one force evaluation per step) or symplectic (two)")
       ->check(CLI::IsMember({"verlet", "symplectic"}))->capture_default_str()->group(ts);
   app.add_option("--verlet-correction-every", o.verlet_correction_every,
-                 "Steps between Verlet's first-order correction steps [1]")->check(CLI::PositiveNumber)
+                 "Steps between Verlet's first-order correction steps [1]")->check(cli::positive())
       ->capture_default_str()->group(ts);
   app.add_option("--cfl", o.cfl, "CFL number on the force and acoustic-viscous criteria [1]")
       ->check(cli::positive())->capture_default_str()->group(ts);
   app.add_option("--reorder-every", o.reorder_every,
                  "Steps between reorders of the particles along the Morton curve [1] (0: never)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(ts);
+      ->check(cli::non_negative())->capture_default_str()->group(ts);
   app.add_option("--cells-per-support", o.cells_per_support,
-                 "Neighbour-grid cells per kernel support 2h [1]: 1 (cells of side 2h, fastest with the vector pair loop) or 2 (side h)")
+                 "Neighbour-grid cells per kernel support 2h [1]: 1 (cells of side 2h, fastest with the vector pair loop), 2 (side h), 3 or 4")
       ->check(CLI::Range(1, 4))->capture_default_str()->group(ts);
   app.add_option("--pair-loop", o.pair_loop,
                  "Build of the pair loop: auto (the widest this processor runs), baseline (SSE2), avx2 or "
@@ -124,15 +134,15 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
   app.add_option("--end-time", o.end_time, "Simulated time to reach [s]")->check(cli::non_negative())
       ->capture_default_str()->group(rc);
   app.add_option("--max-steps", o.max_steps, "Stop at this step number [1] (0: no limit)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(rc);
+      ->check(cli::non_negative())->capture_default_str()->group(rc);
   app.add_option("--snapshot-interval", o.snapshot_interval, "Snapshot every this much simulated time [s] (0: off)")
       ->check(cli::non_negative())->capture_default_str()->group(rc);
   app.add_option("--snapshot-every", o.snapshot_every, "Snapshot every this many steps [1] (0: off)")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(rc);
+      ->check(cli::non_negative())->capture_default_str()->group(rc);
   app.add_option("--series-every", o.series_every, "Steps between rows of the run series [1]")
-      ->check(CLI::PositiveNumber)->capture_default_str()->group(rc);
+      ->check(cli::positive())->capture_default_str()->group(rc);
   app.add_option("--threads", o.threads, "OpenMP threads [1] (0: OpenMP's default); results do not depend on it")
-      ->check(CLI::NonNegativeNumber)->capture_default_str()->group(rc);
+      ->check(cli::non_negative())->capture_default_str()->group(rc);
   app.add_option("--timing", o.timing,
                  "Write this run's wall-clock figures (steps, pairs, wall time, throughputs, threads) to this CSV; "
                  "kept out of the checkpoint so that equal runs give identical files [default: none]")
@@ -140,6 +150,12 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
 }
 
 namespace {
+
+std::string fmt_g(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
 
 std::vector<double> numbers(const std::string& text, const std::string& option) {
   std::istringstream in(text);
@@ -159,8 +175,10 @@ std::vector<double> numbers(const std::string& text, const std::string& option) 
 
 std::array<double, 3> vector_option(const std::string& text, int dim, const std::string& option) {
   const auto v = numbers(text, option);
-  if (v.size() != std::size_t(dim) && v.size() != 3)
-    throw InputError(option + ": '" + text + "' needs " + std::to_string(dim) + " numbers");
+  // In 2D a third number is accepted only as 0: anything else would be dropped silently.
+  if ((v.size() != std::size_t(dim) && v.size() != 3) || (dim == 2 && v.size() == 3 && v[2] != 0.0))
+    throw InputError(option + ": '" + text + "' needs " + std::to_string(dim) + " numbers" +
+                     (dim == 2 ? " (a 2D run lies in the x-y plane)" : ""));
   return {v[0], v[1], v.size() == 3 && dim == 3 ? v[2] : 0.0};
 }
 
@@ -206,7 +224,48 @@ ParticleArrays particles_from_seed(const fs::path& input, const std::string& spe
     *h = std::max(*h, set.smoothing_length[i]);
   }
   if (!(*h > 0.0)) throw InputError(input.string() + ": particles have no positive smoothing_length");
+  // A seed's fe_coupled particle carries the mass of the FE material around its node (rho
+  // times the lumped nodal volume, 100-300 times a lattice particle's on the Gleeble seed).
+  // Here it is a dynamic boundary particle, and in SPH a particle's mass over its density is
+  // the volume it stands for within the kernel: it gets the fluid lattice's, m/rho of the
+  // median fluid particle, at its own density. (With the nodal masses the default seed blows
+  // up at step 2.) The FE coupling of the hybrid stage will carry the nodal mass again.
+  std::vector<double> volumes;
+  for (std::size_t i = 0; i < n; ++i)
+    if (p.kind[i] == kind_fluid) volumes.push_back(p.mass[i] / p.rho[i]);
+  if (!volumes.empty()) {
+    std::nth_element(volumes.begin(), volumes.begin() + std::ptrdiff_t(volumes.size() / 2), volumes.end());
+    const double volume = volumes[volumes.size() / 2];
+    for (std::size_t i = 0; i < n; ++i)
+      if (p.kind[i] != kind_fluid) p.mass[i] = p.rho[i] * volume;
+  }
   return p;
+}
+
+}  // namespace
+
+namespace {
+
+bool valid_species(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; });
+}
+
+// A seed input brings its own particles: the options that describe a scene would be ignored.
+void refuse_scene_options_with_input(const SphOptions& o) {
+  const SphOptions d;
+  const std::pair<bool, const char*> given[] = {
+      {o.dimension != d.dimension, "--dimension"},       {o.dp != d.dp, "--dp"},
+      {o.h_factor != d.h_factor, "--h-factor"},          {!o.fluid_blocks.empty(), "--fluid-block"},
+      {!o.boundary_tanks.empty(), "--boundary-tank"},    {!o.boundary_plates.empty(), "--boundary-plate"},
+      {!o.plate_motions.empty(), "--plate-motion"},      {o.wall_layers != d.wall_layers, "--wall-layers"},
+      {o.velocity != d.velocity, "--velocity"},          {o.drop_height != d.drop_height, "--drop-height"},
+      {o.hydrostatic != d.hydrostatic, "--hydrostatic"}, {o.temperature_C != d.temperature_C, "--temperature-C"}};
+  for (const auto& [differs, name] : given)
+    if (differs)
+      throw InputError(std::string(name) + ": describes a scene, not used with --input (the particles, their spacing "
+                       "and smoothing length come from " + o.input.string() + ")");
 }
 
 }  // namespace
@@ -215,6 +274,12 @@ SphSetup setup_from(const SphOptions& o) {
   SphSetup s;
   SolverSettings& st = s.settings;
   const bool from_input = !o.input.empty();
+  if (from_input) refuse_scene_options_with_input(o);
+  if (!o.species.empty() && !valid_species(o.species))
+    throw InputError("--species: '" + o.species + "' is not a name of letters, digits, '_', '-' or '.'");
+  if (!from_input && !(o.h_factor > 0.5))
+    throw InputError("--h-factor: " + fmt_g(o.h_factor) + " leaves every particle without neighbours (the support 2h "
+                     "must reach the nearest particle at dp): expected more than 0.5");
   const int dim = from_input ? 3 : o.dimension;
   st.terms.dim = dim;
   if (o.gravity.empty()) {
@@ -287,6 +352,7 @@ SphSetup setup_from(const SphOptions& o) {
     spec.velocity = vector_option(o.velocity, dim, "--velocity");
     spec.drop_height = o.drop_height;
     spec.hydrostatic = o.hydrostatic;
+    spec.temperature = units::celsius_to_kelvin(o.temperature_C);
     s.particles = build_scene(spec, h, st.eos, st.gravity, st.motions);
   }
 
@@ -384,27 +450,32 @@ std::vector<T> take(const std::map<std::string, std::vector<T>>& m, const std::s
                     const fs::path& file) {
   auto it = m.find(key);
   if (it == m.end() || (n != 0 && it->second.size() != n))
-    throw InputError(file.string() + ": /state/sph/" + key + " missing or not of length " + std::to_string(n));
+    throw InputError(file.string() + ": /state/sph/" + std::string(std::is_same_v<T, double> ? "reals/" : "integers/") +
+                     key + " missing or not of length " + std::to_string(n));
   return it->second;
-}
-
-std::string fmt_g(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
 }
 
 }  // namespace
 
 SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
+  // Every path is checked before the run: a clash found at the end would cost the run, or
+  // (the timing CSV written over the checkpoint) the run and its input.
+  check_output_path(o.output, "--output");
+  refuse_same_file(o.output, "--output", {{o.input, "--input"}});
+  if (!o.timing.empty()) {
+    check_output_path(o.timing, "--timing");
+    refuse_same_file(o.timing, "--timing", {{o.output, "--output"}, {o.input, "--input"}, {o.resume, "--resume"}});
+  }
   SphSetup setup = setup_from(o);
   const std::size_t n = setup.particles.size();
+  const int dimension = setup.settings.terms.dim;
 
   io::Header header;
   header.stage = io::Stage::sph;
   header.tool = ctx.tool.empty() ? "solidus-sph" : ctx.tool;
   header.config = ctx.config;
+  header.dimension = dimension;
   if (!o.input.empty()) header.inputs.push_back(o.input);
 
   std::unique_ptr<io::CheckpointWriter> writer;
@@ -414,6 +485,15 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   if (!o.resume.empty()) {
     io::CheckpointReader r(o.resume, {io::Stage::sph});
     if (!r.has_state("sph")) throw InputError(o.resume.string() + ": no /state/sph to resume from");
+    // The output will describe the whole run with this run's options: they must be the first
+    // part's, but for where the run ends and how it is computed.
+    cli::check_resumed_options(r.config(), ctx.config,
+                               {"output", "resume", "end-time", "max-steps", "threads", "timing", "pair-loop",
+                                "quiet", "debug"},
+                               o.resume.string());
+    if (const auto before = cli::config_value(r.config(), "end-time"); before && o.end_time < std::stod(*before))
+      throw InputError("--end-time " + fmt_g(o.end_time) + " s: " + o.resume.string() + " was run to " + *before +
+                       " s; a resumed run can only go further");
     const io::SolverState st = r.read_state("sph");
     ParticleArrays& p = setup.particles;
     const auto ids = take(st.integers, "id", 0, o.resume);
@@ -461,6 +541,9 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     time = take(st.reals, "time", 1, o.resume)[0];
     next_snapshot_time = take(st.reals, "next_snapshot_time", 1, o.resume)[0];
     step = take(st.integers, "step", 1, o.resume)[0];
+    if (o.max_steps > 0 && o.max_steps < step)
+      throw InputError("--max-steps " + std::to_string(o.max_steps) + ": " + o.resume.string() + " is already at step " +
+                       std::to_string(step) + "; a resumed run can only go further");
     // The series up to the resumed step (a stopped run may have rows beyond its last snapshot).
     const auto names = r.series_names();
     if (std::find(names.begin(), names.end(), "run") != names.end()) {
@@ -475,11 +558,18 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
       }
     }
     writer = io::CheckpointWriter::append(o.resume, o.output, header);
+    // A snapshot that the first part wrote only because it ended there, off the snapshot
+    // schedule, is not in an uninterrupted run: it goes, so that the two outputs are equal.
+    if (auto it = st.integers.find("last_snapshot_scheduled"); it != st.integers.end() && !it->second.empty() &&
+                                                               it->second[0] == 0)
+      writer->file().remove("/data/" + std::to_string(step));
   } else {
     writer = std::make_unique<io::CheckpointWriter>(o.output, header);
   }
   if (series.names.empty()) {
-    const std::vector<std::string> units = {"1", "s", "s", "1", "J", "m/s", "1", "kg/m^3", "kg/m^3"};
+    // In 2D the energy is per metre of depth, as the masses are.
+    const std::string energy = dimension == 2 ? "J/m" : "J";
+    const std::vector<std::string> units = {"1", "s", "s", "1", energy, "m/s", "1", "kg/m^3", "kg/m^3"};
     const auto names = run_columns();
     for (std::size_t c = 0; c < names.size(); ++c) series.add_column(names[c], units[c]);
   }
@@ -487,14 +577,16 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   const PairLoopBuild settings_build = setup.settings.terms.build;
   FlowSolver solver(std::move(setup.settings), std::move(setup.particles), step, time);
   const std::string species = setup.species;
-  auto write_snapshot = [&](double dt) {
+  auto write_snapshot = [&](double dt, bool scheduled) {
     io::Snapshot snap;
     snap.step = solver.step();
     snap.time = solver.time();
     snap.dt = dt;
     snap.particles.emplace(species, snapshot_particles(solver));
     writer->write_snapshot(snap);
-    writer->write_state("sph", solver_state(solver, next_snapshot_time));
+    io::SolverState state = solver_state(solver, next_snapshot_time);
+    state.integers["last_snapshot_scheduled"] = {scheduled ? 1 : 0};
+    writer->write_state("sph", state);
     writer->write_series("run", series);
     writer->flush();
   };
@@ -521,7 +613,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     StepReport r0;
     add_row(r0, 0);
     advance_snapshot_clock();
-    write_snapshot(0.0);
+    write_snapshot(0.0, true);
   }
   std::int64_t last_snapshot_step = solver.step();
   // Keeps the snapshots so far (and the state of the last one, for --resume) under a status
@@ -551,7 +643,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     if (solver.step() % o.series_every == 0) add_row(report, report.pairs);
     if (snapshot_due()) {
       advance_snapshot_clock();
-      write_snapshot(report.dt);
+      write_snapshot(report.dt, true);
       last_snapshot_step = solver.step();
     }
     if (ctx.progress && ctx.progress->due())
@@ -561,7 +653,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (last_snapshot_step != solver.step()) {
     advance_snapshot_clock();
-    write_snapshot(report.dt);
+    write_snapshot(report.dt, false);  // the end of the run, off the schedule
   }
   sum.final_step = solver.step();
   sum.final_time = solver.time();

@@ -29,6 +29,7 @@ struct SphOptions {
   int wall_layers = 0;
   std::string velocity = "0 0 0";  // m/s
   double drop_height = 0.0;        // m
+  double temperature_C = 20.0;     // degC, the scene particles' temperature (carried, not solved)
   bool hydrostatic = true;
   std::string domain;              // "x0 y0 [z0] x1 y1 [z1]", m; empty: particles' box + margin
   double domain_margin = 0.25;     // of the largest extent, plus 4 h

@@ -1,5 +1,6 @@
 add_executable(test_common
   test_checkpoint.cpp
+  test_cli.cpp
   test_interrupt.cpp
   test_materials.cpp
   test_tools.cpp

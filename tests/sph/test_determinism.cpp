@@ -93,3 +93,25 @@ TEST(SphDeterminism, EveryPairLoopBuildGivesTheSameFlow) {
     EXPECT_LT(worst, 1e-6) << "build " << b;
   }
 }
+
+// A first part that ends off the snapshot schedule (step 130, snapshots every 50) wrote a
+// snapshot there only because it ended; the resumed output drops it, so that it equals the
+// uninterrupted run on /data too (it had one snapshot more before).
+TEST(SphDeterminism, ResumeAfterAnEndOffTheScheduleEqualsUninterruptedRun) {
+  solidus::test::TempDir dir;
+  run_sph(small_dam(dir / "whole.h5"), sphtest::quiet_context());
+  SphOptions first = small_dam(dir / "part.h5");
+  first.max_steps = 130;
+  run_sph(first, sphtest::quiet_context());
+  {
+    io::CheckpointReader r(dir / "part.h5");
+    EXPECT_EQ(r.resolve_step(-1), 130);
+  }
+  SphOptions rest = small_dam(dir / "part.h5");
+  rest.resume = dir / "part.h5";
+  run_sph(rest, sphtest::quiet_context());
+  for (const char* object : {"/data", "/series/run", "/state"}) {
+    std::string out;
+    EXPECT_EQ(solidus::test::h5diff(dir / "whole.h5", dir / "part.h5", object, &out), 0) << object << ": " << out;
+  }
+}

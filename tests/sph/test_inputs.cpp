@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
+#include "core/error.hpp"
 #include "io/checkpoint.hpp"
 #include "sph_test_support.hpp"
 #include "test_support.hpp"
@@ -15,14 +18,17 @@ using namespace solidus::sph;
 
 TEST(SphInputs, SeedCheckpointParticles) {
   solidus::test::TempDir dir;
-  // A seed checkpoint: a 10^3 block of fluid steel resting on 3 layers of fe_coupled particles.
-  const double dp = 0.005, rho = 7000.0;
+  // A seed checkpoint: a 10^3 block of fluid steel resting on 3 layers of fe_coupled particles,
+  // which carry the mass of the FE material around their nodes, 200 lattice particles' here
+  // (100-300 on the Gleeble seed).
+  const double dp = 0.005, rho = 7000.0, nodal_mass = 200 * rho * dp * dp * dp;
   particles::ParticleSet p;
   for (int k = -3; k < 10; ++k)
     for (int j = 0; j < 10; ++j)
       for (int i = 0; i < 10; ++i) {
         const auto kind = k < 0 ? particles::Kind::fe_coupled : particles::Kind::fluid;
-        p.push_back((i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp, rho * dp * dp * dp, rho, 1.3 * dp, kind,
+        p.push_back((i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp, k < 0 ? nodal_mass : rho * dp * dp * dp, rho,
+                    1.3 * dp, kind,
                     k < 0 ? std::int64_t(i + 10 * j) : -1);
         p.temperature.back() = 1800.0;
         p.enthalpy.back() = 1.2e6;
@@ -57,6 +63,9 @@ TEST(SphInputs, SeedCheckpointParticles) {
     EXPECT_EQ(out.node_id[i], p.node_id[i]);
     EXPECT_EQ(out.temperature[i], 1800.0);
     EXPECT_NEAR(out.smoothing_length[i], 1.3 * dp, 1e-15);
+    // As boundary particles they stand for the lattice's volume: with the nodal masses the
+    // run blows up within a few steps.
+    EXPECT_NEAR(out.mass[i], p.density[i] * dp * dp * dp, 1e-9 * rho * dp * dp * dp);
     if (p.kind[i] == std::int8_t(particles::Kind::fe_coupled)) {
       EXPECT_EQ(out.x[i], p.x[i]);
       EXPECT_EQ(out.z[i], p.z[i]);
@@ -100,4 +109,112 @@ TEST(SphInputs, PlateFollowsItsPrescribedMotion) {
     EXPECT_NEAR(last.vy[i], 0.01 * w * std::cos(w * t), 1e-12);
   }
   EXPECT_EQ(plate, 20 * 3);
+}
+
+// Scenes that would silently run something other than what was asked are refused.
+TEST(SphInputs, SceneThatWouldNotBeWhatWasAskedIsAnInputError) {
+  solidus::test::TempDir dir;
+  auto refused = [&](auto change, const std::string& message) {
+    SphOptions o = sphtest::dam_break_2d(0.01, dir / "x.h5");
+    change(o);
+    try {
+      run_sph(o, sphtest::quiet_context());
+      ADD_FAILURE() << "accepted; expected: " << message;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
+  };
+  refused([](SphOptions& o) { o.fluid_blocks = {"0 0 0.1 0.2", "0.05 0 0.15 0.1"}; },
+          "--fluid-block 1 overlaps --fluid-block 0");
+  refused([](SphOptions& o) { o.fluid_blocks = {"-0.05 0 0.1 0.2"}; }, "overlaps the walls of --boundary-tank 0");
+  refused([](SphOptions& o) { o.boundary_plates = {"0.05 0.1 0.2 0.15"}; }, "--boundary-plate 0 overlaps --fluid-block 0");
+  refused([](SphOptions& o) { o.gravity = "0 9.81"; }, "a scene needs gravity along -x, -y");
+  refused([](SphOptions& o) { o.gravity = "0 0 -9.81"; }, "needs 2 numbers (a 2D run lies in the x-y plane)");
+  refused([](SphOptions& o) { o.h_factor = 0.4; }, "--h-factor");
+  refused([](SphOptions& o) { o.species = "a/b"; }, "--species");
+  refused([](SphOptions& o) { o.dp = 1e-6; }, "more than the 5e+07 that fit in memory");
+  refused([&](SphOptions& o) {
+    o.timing = o.output;
+  }, "--timing is the same file as --output");
+  // Blocks that only touch are fine (the dam break's column stands against the tank's wall).
+  SphOptions ok = sphtest::dam_break_2d(0.01, dir / "ok.h5");
+  ok.fluid_blocks = {"0 0 0.1 0.2", "0.1 0 0.2 0.1"};
+  ok.max_steps = 2;
+  EXPECT_NO_THROW(run_sph(ok, sphtest::quiet_context()));
+}
+
+// A seed input brings its particles: scene options beside it are refused, not ignored.
+TEST(SphInputs, SceneOptionsBesideAnInputAreRefused) {
+  solidus::test::TempDir dir;
+  SphOptions scene = sphtest::dam_break_2d(0.01, dir / "scene.h5");
+  scene.max_steps = 1;
+  run_sph(scene, sphtest::quiet_context());
+  SphOptions o;
+  o.input = dir / "scene.h5";
+  o.output = dir / "x.h5";
+  o.dp = 0.5;
+  EXPECT_THROW(run_sph(o, sphtest::quiet_context()), InputError);
+  o.dp = SphOptions{}.dp;
+  o.fluid_blocks = {"0 0 0 1 1 1"};
+  EXPECT_THROW(run_sph(o, sphtest::quiet_context()), InputError);
+}
+
+namespace {
+const std::string sph_exe = SOLIDUS_SPH_EXE;
+std::string dam(const std::filesystem::path& out, const std::string& extra = "") {
+  return sph_exe + " -q --dimension 2 --dp 0.01 --fluid-block '0 0 0.1 0.2' --boundary-tank '0 0 0.5 0.3' "
+                   "--sound-speed 20 --snapshot-interval 0.01 -o " + out.string() + " " + extra;
+}
+}  // namespace
+
+// The configuration a checkpoint stores runs the stage again, to the same particles.
+TEST(SphTool, StoredConfigurationRunsAgain) {
+  solidus::test::TempDir dir;
+  std::string out;
+  ASSERT_EQ(solidus::test::run_command(dam(dir / "a.h5", "--end-time 0.02"), &out), 0) << out;
+  {
+    io::CheckpointReader r(dir / "a.h5");
+    std::ofstream(dir / "a.ini") << r.config();
+  }
+  ASSERT_EQ(solidus::test::run_command(sph_exe + " -q --config " + (dir / "a.ini").string() + " -o " +
+                                       (dir / "b.h5").string(), &out), 0) << out;
+  EXPECT_EQ(solidus::test::h5diff(dir / "a.h5", dir / "b.h5", "/data", &out), 0) << out;
+}
+
+// --resume continues the same run: other options, or an end before the one reached, are
+// refused before anything is written; the end time and the threads may change.
+TEST(SphTool, ResumeKeepsTheRunsOptions) {
+  solidus::test::TempDir dir;
+  std::string out;
+  const auto part = dir / "part.h5";
+  ASSERT_EQ(solidus::test::run_command(dam(part, "--end-time 0.02 --threads 1"), &out), 0) << out;
+  EXPECT_EQ(solidus::test::run_command(dam(dir / "x.h5", "--end-time 0.04 --alpha 0.5 --resume " + part.string()), &out), 2);
+  EXPECT_NE(out.find("the run was made with alpha=0.1, this one has alpha=0.5"), std::string::npos) << out;
+  EXPECT_EQ(solidus::test::run_command(dam(dir / "x.h5", "--end-time 0.01 --resume " + part.string()), &out), 2);
+  EXPECT_NE(out.find("a resumed run can only go further"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
+  EXPECT_EQ(solidus::test::run_command(dam(dir / "x.h5", "--end-time 0.03 --threads 2 --resume " + part.string()), &out), 0)
+      << out;
+}
+
+// A write that fails (here the file-size limit, as a full disk would) ends the run with exit 1
+// and one line, and the checkpoint being resumed in place is left as it was.
+TEST(SphTool, FailedWriteLeavesTheResumedFileAsItWas) {
+  solidus::test::TempDir dir;
+  std::string out;
+  const auto file = dir / "run.h5";
+  ASSERT_EQ(solidus::test::run_command(dam(file, "--end-time 0.02"), &out), 0) << out;
+  std::ifstream before_in(file, std::ios::binary);
+  const std::string before((std::istreambuf_iterator<char>(before_in)), {});
+  // 1000 blocks of 512 bytes: larger than the file, smaller than its continuation to 0.5 s.
+  const int rc = solidus::test::run_command(
+      "bash -c \"trap '' XFSZ; ulimit -f 1000; " + dam(file, "--end-time 0.5 --resume " + file.string()) + "\"", &out);
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("cannot write checkpoint"), std::string::npos) << out;
+  std::ifstream after_in(file, std::ios::binary);
+  const std::string after((std::istreambuf_iterator<char>(after_in)), {});
+  EXPECT_TRUE(before == after);
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    EXPECT_EQ(e.path().extension() == ".tmp", false) << e.path();
 }
