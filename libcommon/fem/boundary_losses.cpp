@@ -17,11 +17,16 @@ std::string to_string(LossKind k) {
   return "?";
 }
 
-BoundaryLosses::BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLoss> losses)
+BoundaryLosses::BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLoss> losses, const std::string& mesh_name)
     : losses_(std::move(losses)) {
   for (const auto& l : losses_) {
     const mesh::Index tag = mesh.tag_index(l.tag);
-    if (tag < 0) throw InputError("boundary tag '" + l.tag + "' (" + to_string(l.kind) + " loss) is not in the mesh");
+    if (tag < 0) {
+      std::string tags;
+      for (const auto& t : mesh.tag_names) tags += (tags.empty() ? "" : ", ") + t;
+      throw InputError("--" + to_string(l.kind) + "-tags: boundary tag '" + l.tag + "' is not in " + mesh_name +
+                       " (its tags: " + (tags.empty() ? "none" : tags) + ")");
+    }
     if (l.coefficient < 0) throw InputError(to_string(l.kind) + " coefficient on '" + l.tag + "' must be >= 0");
     std::map<mesh::Index, double> area;  // ordered: deterministic sums
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {

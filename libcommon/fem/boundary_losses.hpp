@@ -24,8 +24,9 @@ struct SurfaceLoss {
 
 class BoundaryLosses {
  public:
-  // InputError naming the tag if a loss refers to a tag the mesh does not have.
-  BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLoss> losses);
+  // InputError naming the tag, its option (--radiation-tags, ...) and `mesh_name` (the mesh's
+  // file) if a loss refers to a tag the mesh does not have.
+  BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLoss> losses, const std::string& mesh_name = "the mesh");
 
   std::size_t size() const { return losses_.size(); }
   const SurfaceLoss& loss(std::size_t i) const { return losses_[i]; }

@@ -8,23 +8,28 @@
 namespace solidus::fem {
 
 namespace {
-std::set<mesh::Index> tag_nodes(const mesh::TetMesh& mesh, const std::string& tag) {
+std::set<mesh::Index> tag_nodes(const mesh::TetMesh& mesh, const std::string& tag, const std::string& option,
+                                const std::string& mesh_name) {
   const mesh::Index t = mesh.tag_index(tag);
-  if (t < 0) throw InputError("electrode tag '" + tag + "' is not in the mesh");
+  if (t < 0) throw InputError(option + ": electrode tag '" + tag + "' is not in " + mesh_name);
   std::set<mesh::Index> nodes;
   for (std::size_t f = 0; f < mesh.faces.size(); ++f)
     if (mesh.face_tags[f] == t) nodes.insert(mesh.faces[f].begin(), mesh.faces[f].end());
-  if (nodes.empty()) throw InputError("electrode tag '" + tag + "' has no faces");
+  if (nodes.empty()) throw InputError(option + ": electrode tag '" + tag + "' has no faces in " + mesh_name);
   return nodes;
 }
 }  // namespace
 
 ElectricPotential::ElectricPotential(const mesh::TetMesh& mesh, const TetGeometry& geometry,
-                                     const std::string& high_tag, const std::string& low_tag)
+                                     const std::string& high_tag, const std::string& low_tag,
+                                     const std::string& mesh_name)
     : mesh_(mesh), geometry_(geometry), matrix_(mesh) {
-  const auto high = tag_nodes(mesh, high_tag), low = tag_nodes(mesh, low_tag);
+  const auto high = tag_nodes(mesh, high_tag, "--electrode-high", mesh_name);
+  const auto low = tag_nodes(mesh, low_tag, "--electrode-low", mesh_name);
   for (auto n : high) {
-    if (low.count(n)) throw InputError("electrodes '" + high_tag + "' and '" + low_tag + "' touch (share nodes)");
+    if (low.count(n))
+      throw InputError("--electrode-high '" + high_tag + "' and --electrode-low '" + low_tag + "' touch in " + mesh_name +
+                       " (share nodes)");
     fixed_nodes_.push_back(n);
     fixed_values_.push_back(1.0);
   }

@@ -26,9 +26,10 @@ struct PotentialSolution {
 
 class ElectricPotential {
  public:
-  // InputError if either tag is missing, they share nodes, or one is empty.
+  // InputError, naming --electrode-high / --electrode-low and `mesh_name` (the mesh's file),
+  // if either tag is missing, they share nodes, or one is empty.
   ElectricPotential(const mesh::TetMesh& mesh, const TetGeometry& geometry, const std::string& high_tag,
-                    const std::string& low_tag);
+                    const std::string& low_tag, const std::string& mesh_name = "the mesh");
   // sigma: electrical conductivity per tet, S/m.
   PotentialSolution solve(const std::vector<double>& sigma);
   long factorizations() const { return cholesky_.factorizations(); }

@@ -44,22 +44,28 @@ HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials:
     : mesh_(mesh),
       material_(material),
       s_(std::move(settings)),
-      geometry_(TetGeometry::of(mesh)),
+      geometry_(TetGeometry::of(mesh, s_.mesh_name)),
       enthalpy_(material, enthalpy),
-      losses_(mesh, s_.losses),
+      losses_(mesh, s_.losses, s_.mesh_name),
       conduction_(mesh, geometry_, material, enthalpy_, losses_, s_.nonlinear),
-      potential_(mesh, geometry_, s_.electrode_high, s_.electrode_low),
+      potential_(mesh, geometry_, s_.electrode_high, s_.electrode_low, s_.mesh_name),
       pid_(with_limit(s_.gains, s_)) {
   if (material_.resistivity.empty())
     throw InputError(material_.source.string() + ": the material has no resistivity column (needed for Joule heating)");
-  if (!(s_.dt > 0) || !(s_.dt_min > 0) || s_.dt_min > s_.dt) throw InputError("--dt and --dt-min must satisfy 0 < dt-min <= dt");
+  if (!(s_.dt > 0) || !(s_.dt_min > 0) || s_.dt_min > s_.dt || !std::isfinite(s_.dt))
+    throw InputError("--dt and --dt-min must be finite and satisfy 0 < dt-min <= dt");
+  if (!(s_.snapshot_interval > 0) || !std::isfinite(s_.snapshot_interval))
+    throw InputError("--snapshot-interval: expected a finite time > 0 s");
   if (s_.fixed_voltage > 0) {
-    if (!(s_.end_time > 0)) throw InputError("--end-time must be positive with --fixed-voltage");
+    if (!(s_.end_time > 0) || !std::isfinite(s_.end_time) || !std::isfinite(s_.fixed_voltage))
+      throw InputError("--end-time must be positive and finite with --fixed-voltage");
   } else {
     programme_ = HeatingProgramme::parse(s_.programme, s_.initial_temperature);
   }
-  control_probe_ = locate_probe(mesh, "control", s_.control_point, s_.probe_tolerance);
-  for (const auto& [name, x] : s_.probes) probes_.push_back(locate_probe(mesh, name, x, s_.probe_tolerance));
+  control_probe_ = locate_probe(mesh, "control", s_.control_point, s_.probe_tolerance, "--control-point");
+  // The names become series columns beside "time" and "control".
+  check_probe_names(s_.probes, "--probe");
+  for (const auto& [name, x] : s_.probes) probes_.push_back(locate_probe(mesh, name, x, s_.probe_tolerance, "--probe"));
 
   if (s_.max_steps < 0) throw InputError("--max-steps must not be negative");
   dt_nominal_ = s_.dt;
@@ -138,7 +144,11 @@ void HeatingSimulation::record(const HeatingRow& row, const StepReport& rep) {
 
 void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_snapshot, Progress* progress) {
   const double end = programme_ ? programme_->end_time() : s_.end_time;
-  if (on_snapshot && step_ == 0) on_snapshot(snapshot());
+  if (on_snapshot && step_ == 0) {
+    last_snapshot_step_ = 0;
+    last_snapshot_scheduled_ = true;
+    on_snapshot(snapshot());
+  }
   if (step_ == 0) {
     HeatingRow row;
     row.control_temperature = control_probe_.read(mesh_, t_);
@@ -224,14 +234,20 @@ void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_s
 
     if (progress) {
       char line[256];
-      std::snprintf(line, sizeof line, "t = %.2f / %.2f s, step %lld, dt %.3g s, control %.1f degC, error %+.2f K, P %.0f W",
+      // No setpoint (open loop, a power-off segment): no control error to show.
+      char error[40] = "";
+      if (std::isfinite(row.error)) std::snprintf(error, sizeof error, ", error %+.2f K", row.error);
+      std::snprintf(line, sizeof line, "t = %.2f / %.2f s, step %lld, dt %.3g s, control %.1f degC%s, P %.0f W",
                     time_, end, static_cast<long long>(step_), dt, units::kelvin_to_celsius(row.control_temperature),
-                    row.error, row.power);
+                    error, row.power);
       progress->report(line, time_ >= end - eps);
     }
     const bool last = time_ >= end - eps || step_ == s_.max_steps;
-    if (time_ >= next_snapshot_ - eps || last) {
+    const bool scheduled = time_ >= next_snapshot_ - eps;
+    if (scheduled || last) {
       while (next_snapshot_ <= time_ + eps) next_snapshot_ += s_.snapshot_interval;
+      last_snapshot_step_ = step_;
+      last_snapshot_scheduled_ = scheduled;
       if (on_snapshot) on_snapshot(snapshot());
     }
   }
@@ -259,6 +275,8 @@ io::SolverState HeatingSimulation::state() const {
   st.integers["step"] = {step_};
   st.integers["newton_iterations"] = {newton_iterations_};
   st.integers["factorisation_stale"] = {heat.stale ? 1 : 0, pot.factor.stale ? 1 : 0};
+  // A resume removes an off-schedule last snapshot once it goes past it (superseded_snapshot()).
+  st.integers["last_snapshot"] = {last_snapshot_step_, last_snapshot_scheduled_ ? 1 : 0};
   st.text["loss_tags"] = [&] {
     std::string s;
     for (const auto& t : loss_tags_) s += (s.empty() ? "" : ",") + t;
@@ -319,6 +337,15 @@ void HeatingSimulation::restore(const io::SolverState& st, const io::Series& pro
   conduction_.restore({take(st, "conduction_factorised_matrix", 0, what), take_integer(st, "factorisation_stale", 0, what) != 0});
   potential_.restore({{take(st, "potential_factorised_matrix", 0, what), take_integer(st, "factorisation_stale", 1, what) != 0},
                       take(st, "potential_previous_solution", 0, what)});
+  // States written before "last_snapshot" was recorded: keep every snapshot, as then.
+  if (auto it = st.integers.find("last_snapshot"); it != st.integers.end() && it->second.size() == 2) {
+    last_snapshot_step_ = it->second[0];
+    last_snapshot_scheduled_ = it->second[1] != 0;
+  } else {
+    last_snapshot_step_ = step_;
+    last_snapshot_scheduled_ = true;
+  }
+  superseded_snapshot_ = last_snapshot_scheduled_ ? -1 : last_snapshot_step_;
   keep_rows_until(probes, time_, probes_series_, what + " /series/probes");
   keep_rows_until(energy, time_, energy_series_, what + " /series/energy");
   keep_rows_until(control, time_, control_series_, what + " /series/control");

@@ -55,6 +55,7 @@ struct HeatingSettings {
   double snapshot_interval = 10.0;  // s; the first and last states are always kept
   std::int64_t max_steps = 0;       // stop after this step (0: at the end); the last state is kept
   double probe_tolerance = 2e-4;    // m: how far outside the faceted mesh a probe may lie
+  std::string mesh_name = "the mesh";  // names the mesh (its file) in messages
 };
 
 // What a step reports to the caller (progress, series rows).
@@ -98,6 +99,12 @@ class HeatingSimulation {
   // Largest |error| of the control thermocouple after the first `settle` seconds of each
   // powered segment (K); NaN if there was no controlled segment.
   double max_tracking_error(double settle) const;
+  // A snapshot kept only because the run it was restored from ended there (the programme's end
+  // or --max-steps), off the snapshot schedule: its step once this run has gone past it (an
+  // uninterrupted run has no snapshot there, so the caller removes it), else -1.
+  std::int64_t superseded_snapshot() const {
+    return superseded_snapshot_ >= 0 && step_ > superseded_snapshot_ ? superseded_snapshot_ : -1;
+  }
 
  private:
   io::Snapshot snapshot() const;
@@ -121,6 +128,9 @@ class HeatingSimulation {
   double dt_nominal_ = 0.0;     // s: the step to try next (halved by a cut, recovers by 1.5x)
   double next_snapshot_ = 0.0;  // s
   std::int64_t step_ = 0;
+  std::int64_t last_snapshot_step_ = -1;    // the last on_snapshot's step (-1: none yet)
+  bool last_snapshot_scheduled_ = true;     // ... on the schedule (first, every interval), not only as the last
+  std::int64_t superseded_snapshot_ = -1;   // see superseded_snapshot()
   long newton_iterations_ = 0;
   double enthalpy0_ = 0.0, joule_ = 0.0, fixed_out_ = 0.0;
   std::vector<double> loss_total_;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/tool.hpp"
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "core/interrupt.hpp"
 #include "core/units.hpp"
@@ -26,9 +27,39 @@ std::vector<std::string> split_tags(const std::string& text) {
   return tags;
 }
 
+namespace {
+
+std::string format_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// A temperature option [degC] in K; InputError naming it unless finite and >= absolute zero.
+double kelvin(double celsius, const char* option) {
+  if (!(std::isfinite(celsius) && celsius >= -273.15))
+    throw InputError(std::string(option) + ": " + format_g(celsius) + " degC, expected a finite temperature >= -273.15 degC");
+  return celsius_to_kelvin(celsius);
+}
+
+// The tags of a loss option, each once: a repeated tag would apply its loss twice.
+std::vector<std::string> distinct_tags(const std::string& text, const char* option) {
+  const auto tags = split_tags(text);
+  for (std::size_t i = 0; i < tags.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (tags[i] == tags[j]) throw InputError(std::string(option) + ": tag '" + tags[i] + "' is given twice");
+  return tags;
+}
+
+}  // namespace
+
 HeatingSettings heating_settings(const HeatStageOptions& o) {
   HeatingSettings s;
-  s.initial_temperature = celsius_to_kelvin(o.initial_C);
+  s.initial_temperature = kelvin(o.initial_C, "--initial-C");
+  // Open loop has no controller to follow a programme: one given anyway would be ignored. (The
+  // stored configuration of every run lists the default programme, which is no contradiction.)
+  if (o.fixed_voltage > 0 && o.programme != HeatStageOptions{}.programme)
+    throw InputError("--programme: not used with --fixed-voltage (open loop runs to --end-time)");
   s.programme = o.programme;
   s.fixed_voltage = o.fixed_voltage;
   s.end_time = o.end_time;
@@ -39,13 +70,16 @@ HeatingSettings heating_settings(const HeatStageOptions& o) {
   else throw InputError("--scheme: '" + o.scheme + "' is not backward-euler or crank-nicolson");
   s.nonlinear.tolerance_K = o.newton_tolerance_K;
   s.nonlinear.max_iterations = o.newton_max_iterations;
-  for (const auto& tag : split_tags(o.radiation_tags))
-    s.losses.push_back({LossKind::radiation, tag, o.emissivity, celsius_to_kelvin(o.ambient_C)});
-  for (const auto& tag : split_tags(o.contact_tags))
-    s.losses.push_back({LossKind::contact, tag, o.contact_h, celsius_to_kelvin(o.grip_C)});
-  for (const auto& tag : split_tags(o.convection_tags))
-    s.losses.push_back({LossKind::convection, tag, o.convection_h, celsius_to_kelvin(o.convection_ambient_C)});
-  if (o.emissivity < 0 || o.emissivity > 1) throw InputError("--emissivity must lie in [0, 1]");
+  if (!(o.emissivity >= 0 && o.emissivity <= 1)) throw InputError("--emissivity must lie in [0, 1]");
+  for (const auto& [value, option] : {std::pair{o.contact_h, "--contact-h"}, std::pair{o.convection_h, "--convection-h"}})
+    if (!(std::isfinite(value) && value >= 0))
+      throw InputError(std::string(option) + ": " + format_g(value) + ", expected a finite number >= 0");
+  for (const auto& tag : distinct_tags(o.radiation_tags, "--radiation-tags"))
+    s.losses.push_back({LossKind::radiation, tag, o.emissivity, kelvin(o.ambient_C, "--ambient-C")});
+  for (const auto& tag : distinct_tags(o.contact_tags, "--contact-tags"))
+    s.losses.push_back({LossKind::contact, tag, o.contact_h, kelvin(o.grip_C, "--grip-C")});
+  for (const auto& tag : distinct_tags(o.convection_tags, "--convection-tags"))
+    s.losses.push_back({LossKind::convection, tag, o.convection_h, kelvin(o.convection_ambient_C, "--convection-ambient-C")});
   s.electrode_high = o.electrode_high;
   s.electrode_low = o.electrode_low;
   s.control_output = control_output_from_string(o.control_output);
@@ -54,14 +88,19 @@ HeatingSettings heating_settings(const HeatStageOptions& o) {
   s.max_current = o.max_current;
   s.control_point = cli::parse_point(o.control_point, "--control-point");
   for (const auto& p : o.probes) s.probes.push_back(parse_probe(p, "--probe"));
+  check_probe_names(s.probes, "--probe");
   s.snapshot_interval = o.snapshot_interval;
+  s.mesh_name = o.input.string();
   return s;
 }
 
 void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
   HeatingSettings settings = heating_settings(o);
   settings.max_steps = o.max_steps;
+  // Before anything is written: the output must not replace an input.
+  refuse_same_file(o.output, "--output", {{o.input, "--input"}, {o.material, "--material"}});
   const io::CheckpointReader in(o.input, {io::Stage::mesh});
+  in.require_complete();
   const mesh::TetMesh mesh = in.read_mesh();
   const materials::Material material = materials::load_material(o.material);
   const auto relation = material.enthalpy(materials::enthalpy_model_from_string(o.enthalpy_model));
@@ -76,6 +115,13 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
   if (!o.resume.empty()) {
     const io::CheckpointReader r(o.resume, {io::Stage::heat});
     if (!r.has_state("heat")) throw InputError(o.resume.string() + ": no /state/heat to resume from");
+    // The output describes the whole run with this run's options: they must be the first
+    // part's, but for where the run ends (a longer programme or end time, more steps) and the
+    // Newton settings with which a step that did not converge is taken again.
+    cli::check_resumed_options(r.config(), ctx.config,
+                               {"output", "resume", "max-steps", "programme", "end-time", "dt-min",
+                                "newton-max-iterations", "newton-tolerance-K", "quiet", "debug"},
+                               o.resume.string());
     sim.restore(r.read_state("heat"), r.read_series("probes"), r.read_series("energy"), r.read_series("control"),
                 o.resume.string());
     out = io::CheckpointWriter::append(o.resume, o.output, header);
@@ -90,11 +136,18 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
     out->write_state("heat", sim.state());
   };
   std::int64_t last_snapshot_step = sim.step_count();
+  // The resumed run's snapshot that an uninterrupted run does not have (the last of a run
+  // stopped by --max-steps, off the schedule): gone once this run has gone past it, so that
+  // the output equals the uninterrupted run's.
+  auto drop_superseded_snapshot = [&]() {
+    if (const std::int64_t step = sim.superseded_snapshot(); step >= 0) out->file().remove("/data/" + std::to_string(step));
+  };
   // From here a signal lets the run throw Interrupted between steps, or the commit finish.
   const CooperativeInterrupt stop_between_steps;
   try {
     sim.run(
         [&](const io::Snapshot& s) {
+          drop_superseded_snapshot();
           out->write_snapshot(s);
           write_series_and_state();
           out->flush();  // a killed run's temporary file then holds every snapshot so far
@@ -104,6 +157,7 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
   } catch (const RunError& e) {
     // Keep what was computed: the snapshots so far and the state of the last completed step
     // (a resume with, say, a smaller --dt-min goes on from there).
+    drop_superseded_snapshot();
     write_series_and_state();
     out->set_status(std::string("stopped: ") + e.what() + " at step " + std::to_string(sim.step_count() + 1));
     out->commit();
@@ -114,18 +168,23 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
     throw RunError(message);
   }
   // The last state is always a snapshot, so the series and state are in the file already.
+  drop_superseded_snapshot();
 
   // Summary on stderr (the checkpoint holds everything).
   const auto& e = sim.energy_series();
   const double joule = e.column("joule_energy").back();
   const double balance = e.column("balance_error").back();
   if (ctx.progress && !ctx.quiet) {
+    // Open loop (--fixed-voltage) has no controller, hence no control error to report.
+    const double tracking = sim.max_tracking_error(1.0);
+    char control[96] = "";
+    if (std::isfinite(tracking))
+      std::snprintf(control, sizeof control, "; largest control error after 1 s of each segment %.3f K", tracking);
     char line[512];
     std::snprintf(line, sizeof line,
-                  "done: %lld steps, %ld Newton iterations, %ld factorisations, %ld CG iterations; Joule energy %.6g J, balance error %.3g J (%.2e of input); "
-                  "largest control error after 1 s of each segment %.3f K",
+                  "done: %lld steps, %ld Newton iterations, %ld factorisations, %ld CG iterations; Joule energy %.6g J, balance error %.3g J (%.2e of input)%s",
                   static_cast<long long>(sim.step_count()), sim.newton_iterations(), sim.factorizations(), sim.cg_iterations(), joule, balance,
-                  joule > 0 ? std::abs(balance) / joule : 0.0, sim.max_tracking_error(1.0));
+                  joule > 0 ? std::abs(balance) / joule : 0.0, control);
     ctx.progress->report(line, true);
   }
   out->commit();

@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 
@@ -10,12 +12,21 @@
 
 namespace solidus::fem {
 
+namespace {
+std::string format_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+}  // namespace
+
 double Probe::read(const mesh::TetMesh& mesh, const std::vector<double>& nodal) const {
   const auto& e = mesh.tets[tet];
   return weights[0] * nodal[e[0]] + weights[1] * nodal[e[1]] + weights[2] * nodal[e[2]] + weights[3] * nodal[e[3]];
 }
 
-Probe locate_probe(const mesh::TetMesh& mesh, const std::string& name, const Eigen::Vector3d& x, double tolerance) {
+Probe locate_probe(const mesh::TetMesh& mesh, const std::string& name, const Eigen::Vector3d& x, double tolerance,
+                   const std::string& option) {
   Probe p;
   p.name = name;
   p.position = x;
@@ -44,8 +55,8 @@ Probe locate_probe(const mesh::TetMesh& mesh, const std::string& name, const Eig
     for (int a = 0; a < 4; ++a) y += best_w[a] * mesh.nodes[e[a]];
     p.outside_distance = (y - x).norm();
     if (p.outside_distance > tolerance)
-      throw InputError("probe '" + name + "' lies " + std::to_string(p.outside_distance) +
-                       " m outside the mesh (more than " + std::to_string(tolerance) + " m)");
+      throw InputError(option + ": probe '" + name + "' lies " + format_g(p.outside_distance) +
+                       " m outside the mesh (more than " + format_g(tolerance) + " m)");
   }
   p.weights = best_w;
   return p;
@@ -55,7 +66,29 @@ std::pair<std::string, Eigen::Vector3d> parse_probe(const std::string& text, con
   const auto colon = text.find(':');
   if (colon == std::string::npos || colon == 0)
     throw InputError(option + ": '" + text + "' is not NAME:x,y,z (metres)");
-  return {text.substr(0, colon), cli::parse_point(text.substr(colon + 1), option)};
+  const std::string name = text.substr(0, colon);
+  check_probe_name(name, option);
+  return {name, cli::parse_point(text.substr(colon + 1), option)};
+}
+
+void check_probe_name(const std::string& name, const std::string& option) {
+  const bool plain = !name.empty() && name != "." && name != ".." &&
+                     std::all_of(name.begin(), name.end(), [](unsigned char c) {
+                       return std::isalnum(c) || c == '_' || c == '.' || c == '-';
+                     });
+  if (!plain)
+    throw InputError(option + ": probe name '" + name + "' must be letters, digits, '_', '.' or '-'");
+  if (name == "time" || name == "control")
+    throw InputError(option + ": probe name '" + name + "' is taken (the probe series' '" + name + "' column)");
+}
+
+void check_probe_names(const std::vector<std::pair<std::string, Eigen::Vector3d>>& probes, const std::string& option) {
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    check_probe_name(probes[i].first, option);
+    for (std::size_t j = 0; j < i; ++j)
+      if (probes[j].first == probes[i].first)
+        throw InputError(option + ": probe name '" + probes[i].first + "' is given twice");
+  }
 }
 
 }  // namespace solidus::fem

@@ -22,11 +22,17 @@ struct Probe {
   double read(const mesh::TetMesh& mesh, const std::vector<double>& nodal) const;
 };
 
-// InputError naming the probe if it lies farther than `tolerance` (m) from the mesh.
+// InputError naming `option` and the probe if it lies farther than `tolerance` (m) from the mesh.
 Probe locate_probe(const mesh::TetMesh& mesh, const std::string& name, const Eigen::Vector3d& position,
-                   double tolerance);
+                   double tolerance, const std::string& option = "--probe");
 
-// Parses "name:x,y,z" (m); InputError naming `option`.
+// Parses "name:x,y,z" (m); InputError naming `option`, also for a name check_probe_name refuses.
 std::pair<std::string, Eigen::Vector3d> parse_probe(const std::string& text, const std::string& option);
+
+// A probe name becomes a column of the probe series (an HDF5 dataset name beside "time" and
+// "control"): InputError naming `option` unless it is of [A-Za-z0-9_.-]+ and not one of those.
+void check_probe_name(const std::string& name, const std::string& option);
+// check_probe_name for each, and no name twice.
+void check_probe_names(const std::vector<std::pair<std::string, Eigen::Vector3d>>& probes, const std::string& option);
 
 }  // namespace solidus::fem

@@ -3,6 +3,7 @@
 // four shape functions, and the lumped (row-sum) nodal volumes V_e/4 that every energy sum
 // in the heating stage uses, so the discrete energy balance closes exactly.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "mesh/tet_mesh.hpp"
@@ -14,8 +15,9 @@ struct TetGeometry {
   std::vector<Eigen::Matrix<double, 4, 3>> grad;     // 1/m, row a = grad N_a
   std::vector<double> nodal_volume;                  // m^3, per node: sum over tets of V_e/4
 
-  // Throws InputError if a tetrahedron is not positively oriented.
-  static TetGeometry of(const mesh::TetMesh& mesh);
+  // Throws InputError, naming `mesh_name` (the mesh's file), if a tetrahedron is not
+  // positively oriented.
+  static TetGeometry of(const mesh::TetMesh& mesh, const std::string& mesh_name = "mesh");
 };
 
 // Mean of the four nodal values of tet t (the one-point quadrature used for k, sigma).

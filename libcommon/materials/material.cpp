@@ -1,6 +1,8 @@
 #include "materials/material.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -42,25 +44,63 @@ const Column columns[] = {
 double to_kelvin(double v, const std::string& unit, const std::string& where) {
   if (unit == "degC") return units::celsius_to_kelvin(v);
   if (unit == "K") return v;
-  throw InputError(where + ": temperature unit '" + unit + "', expected [degC] or [K]");
+  throw InputError(where + ": temperature unit '" + excerpt(unit) + "', expected [degC] or [K]");
+}
+
+std::string format_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
 
 }  // namespace
 
+std::string excerpt(const std::string& text) {
+  // File text quoted in a message: printable ASCII as is, anything else escaped, cut short, so
+  // a binary file cannot fill the terminal with raw bytes.
+  constexpr std::size_t limit = 40;
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < limit; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      out += static_cast<char>(c);
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", c);
+      out += buf;
+    }
+  }
+  if (text.size() > limit) out += "...";
+  return out;
+}
+
 Material load_material(const fs::path& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open material file");
   Material m;
   m.source = path;
-  std::map<std::string, std::pair<double, std::string>> scalars;  // value, unit
+  struct Scalar {
+    double value;
+    std::string unit;
+    int line;
+  };
+  std::map<std::string, Scalar> scalars;
+  int name_line = 0;
   std::vector<std::string> header;
   std::vector<std::string> header_units;
+  int header_line = 0;
   std::vector<std::vector<double>> rows;
+  std::vector<int> row_lines;  // file line of each table row
   std::string line;
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
     const std::string where = path.string() + ":" + std::to_string(lineno);
+    // A text file has no NUL or other control bytes (tabs and the CR of CRLF aside).
+    for (unsigned char c : line)
+      if (c < 0x20 && c != '\t' && c != '\r')
+        throw InputError(where + ": not a text file (control byte " + excerpt(std::string(1, char(c))) +
+                         "); expected a material file (docs/materials.md)");
     const auto hash = line.find('#');
     if (hash != std::string::npos) line = line.substr(0, hash);
     line = trim(line);
@@ -70,17 +110,23 @@ Material load_material(const fs::path& path) {
       const auto [key, unit] = name_and_unit(line.substr(0, eq));
       const std::string value = trim(line.substr(eq + 1));
       if (key == "name") {
+        if (name_line) throw InputError(where + ": 'name' is given twice (first on line " + std::to_string(name_line) + ")");
+        name_line = lineno;
         m.name = value;
         continue;
       }
+      if (const auto it = scalars.find(key); it != scalars.end())
+        throw InputError(where + ": '" + excerpt(key) + "' is given twice (first on line " + std::to_string(it->second.line) + ")");
+      double v = 0.0;
       try {
         std::size_t used = 0;
-        const double v = std::stod(value, &used);
+        v = std::stod(value, &used);
         if (used != value.size()) throw std::invalid_argument(value);
-        scalars[key] = {v, unit};
       } catch (const std::exception&) {
-        throw InputError(where + ": '" + key + "' = '" + value + "', expected a number");
+        throw InputError(where + ": '" + excerpt(key) + "' = '" + excerpt(value) + "', expected a number");
       }
+      if (!std::isfinite(v)) throw InputError(where + ": '" + excerpt(key) + "' = '" + excerpt(value) + "', expected a finite number");
+      scalars[key] = {v, unit, lineno};
       continue;
     }
     std::vector<std::string> cells;
@@ -88,8 +134,11 @@ Material load_material(const fs::path& path) {
     std::string cell;
     while (std::getline(ss, cell, ',')) cells.push_back(trim(cell));
     if (header.empty()) {
+      header_line = lineno;
       for (const auto& c : cells) {
         auto [n, u] = name_and_unit(c);
+        if (std::find(header.begin(), header.end(), n) != header.end())
+          throw InputError(where + ": column '" + excerpt(n) + "' is given twice");
         header.push_back(n);
         header_units.push_back(u);
       }
@@ -99,16 +148,22 @@ Material load_material(const fs::path& path) {
       throw InputError(where + ": " + std::to_string(cells.size()) + " values, expected " +
                        std::to_string(header.size()) + " (one per column of the header)");
     std::vector<double> row;
-    for (const auto& c : cells) {
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      double v = 0.0;
       try {
         std::size_t used = 0;
-        row.push_back(std::stod(c, &used));  // "nan" marks a value not known at this temperature
-        if (used != c.size()) throw std::invalid_argument(c);
+        v = std::stod(cells[c], &used);
+        if (used != cells[c].size()) throw std::invalid_argument(cells[c]);
       } catch (const std::exception&) {
-        throw InputError(where + ": '" + c + "' is not a number");
+        throw InputError(where + ": '" + excerpt(cells[c]) + "' is not a number");
       }
+      // "nan" marks a value not known at this temperature; an infinity is never a property.
+      if (std::isinf(v))
+        throw InputError(where + ": column '" + excerpt(header[c]) + "': '" + excerpt(cells[c]) + "', expected a finite number (or nan: not known)");
+      row.push_back(v);
     }
     rows.push_back(row);
+    row_lines.push_back(lineno);
   }
   const std::string file = path.string();
   if (header.empty() || rows.empty())
@@ -116,13 +171,14 @@ Material load_material(const fs::path& path) {
 
   // Columns: each known name once, with its unit.
   std::map<std::string, std::size_t> index;
+  const std::string header_where = file + ":" + std::to_string(header_line);
   for (std::size_t i = 0; i < header.size(); ++i) {
     const Column* known = nullptr;
     for (const auto& c : columns)
       if (header[i] == c.name) known = &c;
-    if (!known) throw InputError(file + ": unknown column '" + header[i] + "' (expected T, k, cp, rho, resistivity, mu)");
+    if (!known) throw InputError(header_where + ": unknown column '" + excerpt(header[i]) + "' (expected T, k, cp, rho, resistivity, mu)");
     if (std::string(known->name) != "T" && header_units[i] != known->unit)
-      throw InputError(file + ": column '" + header[i] + "' has unit [" + header_units[i] + "], expected [" + known->unit + "]");
+      throw InputError(file + ": column '" + header[i] + "' has unit [" + excerpt(header_units[i]) + "], expected [" + known->unit + "]");
     index[header[i]] = i;
   }
   for (const auto& c : columns)
@@ -132,11 +188,13 @@ Material load_material(const fs::path& path) {
   const std::size_t ti = index["T"];
   std::vector<double> temps;
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    if (!std::isfinite(rows[r][ti])) throw InputError(file + ": table row " + std::to_string(r + 1) + ": temperature is not a number");
+    const std::string where = file + ":" + std::to_string(row_lines[r]);
+    if (!std::isfinite(rows[r][ti])) throw InputError(where + ": temperature is not a number");
     temps.push_back(to_kelvin(rows[r][ti], header_units[ti], file + ": column 'T'"));
+    if (!(temps[r] >= 0.0))
+      throw InputError(where + ": temperature " + format_g(rows[r][ti]) + " [" + header_units[ti] + "] is below absolute zero");
     if (r > 0 && !(temps[r] > temps[r - 1]))
-      throw InputError(file + ": table row " + std::to_string(r + 1) +
-                       ": temperatures must increase strictly down the table");
+      throw InputError(where + ": temperatures must increase strictly down the table");
   }
   auto column = [&](const char* name, bool positive) {
     PiecewiseLinear out;
@@ -146,8 +204,8 @@ Material load_material(const fs::path& path) {
       const double x = rows[r][index[name]];
       if (std::isnan(x)) continue;
       if (positive && !(x > 0))
-        throw InputError(file + ": table row " + std::to_string(r + 1) + ": " + name + " = " +
-                         std::to_string(x) + ", expected a positive value");
+        throw InputError(file + ":" + std::to_string(row_lines[r]) + ": " + name + " = " + format_g(x) +
+                         ", expected a positive value");
       t.push_back(temps[r]);
       v.push_back(x);
     }
@@ -166,10 +224,15 @@ Material load_material(const fs::path& path) {
       if (required) throw InputError(file + ": missing '" + key + " [" + unit + "] = value'");
       return std::nullopt;
     }
-    if (std::string(unit) == "degC|K") return to_kelvin(it->second.first, it->second.second, file + ": '" + key + "'");
-    if (it->second.second != unit)
-      throw InputError(file + ": '" + key + "' has unit [" + it->second.second + "], expected [" + unit + "]");
-    return it->second.first;
+    const std::string where = file + ":" + std::to_string(it->second.line);
+    if (std::string(unit) == "degC|K") {
+      const double t = to_kelvin(it->second.value, it->second.unit, where + ": '" + key + "'");
+      if (!(t >= 0.0)) throw InputError(where + ": '" + key + "' is below absolute zero");
+      return t;
+    }
+    if (it->second.unit != unit)
+      throw InputError(where + ": '" + key + "' has unit [" + excerpt(it->second.unit) + "], expected [" + unit + "]");
+    return it->second.value;
   };
   m.solidus = *scalar("solidus", "degC|K", true);
   m.liquidus = *scalar("liquidus", "degC|K", true);
@@ -178,7 +241,8 @@ Material load_material(const fs::path& path) {
   m.cp_liquid = scalar("cp_liquid", "J/(kg*K)", false).value_or(0.0);
   for (const auto& [k, v] : scalars)
     if (k != "solidus" && k != "liquidus" && k != "latent_heat" && k != "cp_solid" && k != "cp_liquid")
-      throw InputError(file + ": unknown property '" + k + "' (expected solidus, liquidus, latent_heat, cp_solid, cp_liquid)");
+      throw InputError(file + ":" + std::to_string(v.line) + ": unknown property '" + excerpt(k) +
+                       "' (expected solidus, liquidus, latent_heat, cp_solid, cp_liquid)");
   if (!(m.solidus < m.liquidus))
     throw InputError(file + ": solidus (" + std::to_string(m.solidus) + " K) must be below liquidus (" +
                      std::to_string(m.liquidus) + " K)");

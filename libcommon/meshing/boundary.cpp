@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <unordered_map>
 
@@ -11,10 +13,24 @@ namespace solidus::meshing {
 
 using mesh::Index;
 
+void require_meshable_length(double value, const std::string& what) {
+  if (!(value >= 1e-90 && value <= 1e90))
+    throw InputError(what + ": " + format_number(value) + " m, expected a finite length between 1e-90 m and 1e90 m");
+}
+
+std::string format_number(double value) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", value);
+  return buf;
+}
+
 void orient_positively(mesh::TetMesh& mesh) {
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     const double v = mesh::tet_volume(mesh, t);
-    if (v == 0.0) throw RunError("mesh generator: tetrahedron " + std::to_string(t) + " is degenerate");
+    // Inputs are checked before this (generators: their sizes; Gmsh: each tetrahedron), so a
+    // zero or non-finite volume here is a generator's bug.
+    if (!(std::abs(v) > 0.0) || !std::isfinite(v))
+      throw RunError("mesh generator: tetrahedron " + std::to_string(t) + " is degenerate");
     if (v < 0.0) std::swap(mesh.tets[t][2], mesh.tets[t][3]);
   }
 }

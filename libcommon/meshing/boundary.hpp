@@ -10,8 +10,16 @@
 
 namespace solidus::meshing {
 
+// InputError "<what>: <value> m, expected ..." unless `value` is a finite length in
+// [1e-90, 1e90] m: then products of three lengths (tetrahedron volumes) stay normal doubles.
+void require_meshable_length(double value, const std::string& what);
+
+// "%g" of a number, for messages (std::to_string prints 1e-20 as 0.000000).
+std::string format_number(double value);
+
 // Swaps two vertices of every negatively oriented tetrahedron so that all have det > 0.
-// Throws RunError on a degenerate (zero-volume) tetrahedron.
+// Throws RunError on a degenerate (zero or non-finite volume) tetrahedron: callers check their
+// input first, so that is a bug.
 void orient_positively(mesh::TetMesh& mesh);
 
 // The boundary faces of `mesh` (faces used by one tetrahedron only), each ordered so that

@@ -13,12 +13,23 @@ using mesh::Index;
 
 mesh::TetMesh make_box(const BoxSpec& spec) {
   const Eigen::Vector3d size = spec.upper - spec.lower;
-  if (!(size.minCoeff() > 0) || !(spec.element_size > 0))
-    throw InputError("box: upper corner must exceed lower corner and the element size must be positive");
+  if (!(size.minCoeff() > 0))
+    throw InputError("box: the upper corner (--box-upper) must exceed the lower corner (--box-lower) in x, y and z");
+  for (int d = 0; d < 3; ++d) {
+    require_meshable_length(size[d], "box: --box-upper - --box-lower");
+    if (!(std::abs(spec.lower[d]) <= 1e90) || !(std::abs(spec.upper[d]) <= 1e90))
+      throw InputError("box: --box-lower and --box-upper must be finite coordinates within 1e90 m");
+  }
+  require_meshable_length(spec.element_size, "box: --element-size");
+  // Cells per axis in double first: a tiny element size must not overflow the int.
+  double cells = 1.0;
+  std::array<double, 3> nd{};
+  for (int d = 0; d < 3; ++d) cells *= nd[d] = std::max(1.0, std::round(size[d] / spec.element_size));
+  if (6.0 * cells > 1.2e8)
+    throw InputError("box: --element-size " + format_number(spec.element_size) + " m gives " + format_number(6.0 * cells) +
+                     " tetrahedra, more than the 1.2e8 allowed");
   std::array<int, 3> n{};
-  for (int d = 0; d < 3; ++d) n[d] = std::max(1, static_cast<int>(std::lround(size[d] / spec.element_size)));
-  if (static_cast<double>(n[0]) * n[1] * n[2] > 2.0e7)
-    throw InputError("box: element size " + std::to_string(spec.element_size) + " m gives more than 1.2e8 tetrahedra");
+  for (int d = 0; d < 3; ++d) n[d] = static_cast<int>(nd[d]);
   auto id = [&](int i, int j, int k) { return static_cast<Index>((k * (n[1] + 1) + j) * (n[0] + 1) + i); };
   mesh::TetMesh m;
   for (int k = 0; k <= n[2]; ++k)

@@ -66,14 +66,20 @@ Disk make_disk(double radius, int rings) {
 }  // namespace
 
 mesh::TetMesh make_cylinder(const CylinderSpec& spec) {
-  if (!(spec.diameter > 0) || !(spec.length > 0) || !(spec.element_size > 0))
-    throw InputError("cylinder: diameter, length and element size must be positive");
+  require_meshable_length(spec.diameter, "cylinder: --diameter");
+  require_meshable_length(spec.length, "cylinder: --length");
+  require_meshable_length(spec.element_size, "cylinder: --element-size");
   const double radius = 0.5 * spec.diameter;
-  const int rings = std::max(1, static_cast<int>(std::lround(radius / spec.element_size)));
-  const int layers = std::max(1, static_cast<int>(std::lround(spec.length / spec.element_size)));
-  if (static_cast<double>(rings) * rings * layers > 2.0e7)
-    throw InputError("cylinder: element size " + std::to_string(spec.element_size) +
-                     " m gives more than 1e8 tetrahedra");
+  // Rings and layers in double first: a tiny element size must not overflow the int. The
+  // mesh has 6 rings^2 triangles per layer, 3 tetrahedra per prism.
+  const double ring_count = std::max(1.0, std::round(radius / spec.element_size));
+  const double layer_count = std::max(1.0, std::round(spec.length / spec.element_size));
+  const double tets = 18.0 * ring_count * ring_count * layer_count;
+  if (tets > 3.6e8)
+    throw InputError("cylinder: --element-size " + format_number(spec.element_size) + " m gives " + format_number(tets) +
+                     " tetrahedra, more than the 3.6e8 allowed");
+  const int rings = static_cast<int>(ring_count);
+  const int layers = static_cast<int>(layer_count);
   for (const auto& g : spec.grips) {
     if (g.name.empty() || !(g.length > 0) || g.start < 0 || g.start + g.length > spec.length * (1 + 1e-12))
       throw InputError("cylinder: grip contact '" + g.name + "' must have a name and lie within [0, length]");

@@ -1,9 +1,14 @@
 // Gmsh MSH 4.1 ASCII import. Reads $PhysicalNames, $Entities (which entity carries which
 // physical group), $Nodes and $Elements; keeps 4-node tetrahedra (type 4) as the volume and
 // 3-node triangles (type 2) of physical surfaces as tagged boundary faces. Boundary faces
-// that no physical surface covers are tagged "untagged".
+// that no physical surface covers are tagged "untagged". Nodes that no tetrahedron uses
+// (Gmsh also stores the nodes of geometry points and curves) are dropped. Every count is
+// checked against the file's size before anything is allocated for it.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -23,6 +28,9 @@ class Reader {
  public:
   explicit Reader(const std::filesystem::path& p) : path_(p), in_(p) {
     if (!in_) throw InputError(p.string() + ": cannot open the Gmsh file");
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(p, ec);
+    bytes_ = ec ? 0 : static_cast<std::int64_t>(size);
   }
   bool next(std::string& line) {
     while (std::getline(in_, line)) {
@@ -46,6 +54,19 @@ class Reader {
     if (!(s >> v)) fail(std::string("expected ") + what);
     return v;
   }
+  // A count of items that each take at least `bytes_each` bytes of the file: refused when
+  // negative or when the file is too small to hold them (a corrupt count must not make the
+  // reader allocate without bound).
+  std::size_t count(std::istringstream& s, const char* what, std::int64_t bytes_each = 2) {
+    long long v = 0;
+    if (!(s >> v)) fail(std::string("expected ") + what);
+    if (v < 0) fail(std::string(what) + " is " + std::to_string(v) + ", expected a count >= 0");
+    if (v > bytes_ / bytes_each)
+      fail(std::string(what) + " is " + std::to_string(v) + ", more than a file of " + std::to_string(bytes_) +
+           " bytes can hold");
+    return static_cast<std::size_t>(v);
+  }
+  long line() const { return line_no_; }
   void skip_to(const std::string& end) {
     std::string line;
     while (next(line))
@@ -57,7 +78,14 @@ class Reader {
   std::filesystem::path path_;
   std::ifstream in_;
   long line_no_ = 0;
+  std::int64_t bytes_ = 0;
 };
+
+std::string format_g(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 }  // namespace
 
@@ -70,6 +98,10 @@ mesh::TetMesh read_gmsh(const std::filesystem::path& path) {
   std::vector<std::pair<std::array<std::size_t, 3>, int>> tagged_tris;  // node tags, entity
   std::vector<int> tet_entity;
   std::vector<std::array<std::size_t, 4>> tet_tags;
+  std::vector<long> tet_line;                                    // file line of each tetrahedron
+  std::unordered_map<std::size_t, long> node_line;               // Gmsh node tag -> line of its tag
+  std::vector<std::size_t> node_tags;                            // in file order
+  std::vector<Eigen::Vector3d> node_xyz;
   bool format_seen = false;
   std::string line;
   while (r.next(line)) {
@@ -77,14 +109,14 @@ mesh::TetMesh read_gmsh(const std::filesystem::path& path) {
       auto s = r.row();
       const auto version = r.get<double>(s, "the format version");
       const auto file_type = r.get<int>(s, "the file type");
-      if (version < 4.1 - 1e-9 || version >= 5.0) r.fail("MSH version 4.1 expected, found " + std::to_string(version));
+      if (version < 4.1 - 1e-9 || version >= 5.0) r.fail("MSH version 4.1 expected, found " + format_g(version));
       if (file_type != 0) r.fail("ASCII MSH expected (binary files are not supported)");
       format_seen = true;
       r.skip_to("$EndMeshFormat");
     } else if (line == "$PhysicalNames") {
       auto s = r.row();
-      const int n = r.get<int>(s, "the number of physical names");
-      for (int i = 0; i < n; ++i) {
+      const std::size_t n = r.count(s, "the number of physical names", 8);
+      for (std::size_t i = 0; i < n; ++i) {
         auto row = r.row();
         const int dim = r.get<int>(row, "a dimension");
         const int tag = r.get<int>(row, "a physical tag");
@@ -99,15 +131,15 @@ mesh::TetMesh read_gmsh(const std::filesystem::path& path) {
       r.skip_to("$EndPhysicalNames");
     } else if (line == "$Entities") {
       auto s = r.row();
-      std::array<int, 4> count{};
-      for (auto& c : count) c = r.get<int>(s, "an entity count");
+      std::array<std::size_t, 4> count{};
+      for (auto& c : count) c = r.count(s, "an entity count", 8);
       for (int dim = 0; dim < 4; ++dim) {
-        for (int i = 0; i < count[dim]; ++i) {
+        for (std::size_t i = 0; i < count[dim]; ++i) {
           auto row = r.row();
           const int tag = r.get<int>(row, "an entity tag");
           const int nbox = dim == 0 ? 3 : 6;
           for (int b = 0; b < nbox; ++b) r.get<double>(row, "a bounding-box coordinate");
-          const int nphys = r.get<int>(row, "the number of physical tags");
+          const std::size_t nphys = r.count(row, "the number of physical tags");
           std::vector<int> phys(nphys);
           for (auto& p : phys) p = std::abs(r.get<int>(row, "a physical tag"));
           if (dim == 2) surface_phys[tag] = phys;
@@ -117,37 +149,41 @@ mesh::TetMesh read_gmsh(const std::filesystem::path& path) {
       r.skip_to("$EndEntities");
     } else if (line == "$Nodes") {
       auto s = r.row();
-      const auto blocks = r.get<std::size_t>(s, "the number of node blocks");
+      const auto blocks = r.count(s, "the number of node blocks", 8);
       for (std::size_t b = 0; b < blocks; ++b) {
         auto head = r.row();
         r.get<int>(head, "an entity dimension");
         r.get<int>(head, "an entity tag");
         const int parametric = r.get<int>(head, "the parametric flag");
-        const auto n = r.get<std::size_t>(head, "the number of nodes in the block");
+        // Each node takes a tag line and a coordinate line: at least 8 bytes.
+        const auto n = r.count(head, "the number of nodes in the block", 8);
         if (parametric != 0) r.fail("parametric node coordinates are not supported");
         std::vector<std::size_t> tags(n);
         for (auto& t : tags) {
           auto row = r.row();
           t = r.get<std::size_t>(row, "a node tag");
+          if (!node_line.try_emplace(t, r.line()).second)
+            r.fail("node " + std::to_string(t) + " is defined twice (first on line " + std::to_string(node_line[t]) + ")");
         }
         for (std::size_t i = 0; i < n; ++i) {
           auto row = r.row();
           Eigen::Vector3d x;
           for (int d = 0; d < 3; ++d) x[d] = r.get<double>(row, "a coordinate");
-          node_index[tags[i]] = static_cast<Index>(m.nodes.size());
-          m.nodes.push_back(x);
+          if (!x.allFinite()) r.fail("node " + std::to_string(tags[i]) + " has a coordinate that is not finite");
+          node_tags.push_back(tags[i]);
+          node_xyz.push_back(x);
         }
       }
       r.skip_to("$EndNodes");
     } else if (line == "$Elements") {
       auto s = r.row();
-      const auto blocks = r.get<std::size_t>(s, "the number of element blocks");
+      const auto blocks = r.count(s, "the number of element blocks", 8);
       for (std::size_t b = 0; b < blocks; ++b) {
         auto head = r.row();
         const int dim = r.get<int>(head, "an entity dimension");
         const int entity = r.get<int>(head, "an entity tag");
         const int type = r.get<int>(head, "an element type");
-        const auto n = r.get<std::size_t>(head, "the number of elements in the block");
+        const auto n = r.count(head, "the number of elements in the block", 4);
         for (std::size_t i = 0; i < n; ++i) {
           auto row = r.row();
           r.get<std::size_t>(row, "an element tag");
@@ -156,6 +192,7 @@ mesh::TetMesh read_gmsh(const std::filesystem::path& path) {
             for (auto& v : t) v = r.get<std::size_t>(row, "a node tag");
             tet_tags.push_back(t);
             tet_entity.push_back(entity);
+            tet_line.push_back(r.line());
           } else if (type == 2 && dim == 2) {
             std::array<std::size_t, 3> t{};
             for (auto& v : t) v = r.get<std::size_t>(row, "a node tag");
@@ -173,10 +210,28 @@ mesh::TetMesh read_gmsh(const std::filesystem::path& path) {
   }
   if (!format_seen) throw InputError(path.string() + ": not a Gmsh file (no $MeshFormat section)");
   if (tet_tags.empty()) throw InputError(path.string() + ": no tetrahedra (element type 4) found");
+  const std::string file = path.string();
+  for (std::size_t t = 0; t < tet_tags.size(); ++t)
+    for (std::size_t tag : tet_tags[t])
+      if (!node_line.count(tag))
+        throw InputError(file + ":" + std::to_string(tet_line[t]) + ": tetrahedron refers to node " + std::to_string(tag) +
+                         ", which is not defined");
+  // The nodes the tetrahedra use, numbered in file order; the others are dropped (the FE
+  // solvers need every node in some element).
+  {
+    std::unordered_map<std::size_t, bool> used;
+    for (const auto& t : tet_tags)
+      for (std::size_t tag : t) used[tag] = true;
+    for (std::size_t i = 0; i < node_tags.size(); ++i) {
+      if (!used.count(node_tags[i])) continue;
+      node_index[node_tags[i]] = static_cast<Index>(m.nodes.size());
+      m.nodes.push_back(node_xyz[i]);
+    }
+  }
   auto node = [&](std::size_t tag) {
     auto it = node_index.find(tag);
     if (it == node_index.end())
-      throw InputError(path.string() + ": element refers to node " + std::to_string(tag) + ", which is not defined");
+      throw InputError(file + ": element refers to node " + std::to_string(tag) + ", which is not defined");
     return it->second;
   };
   // Regions: physical volume names (first physical tag of the entity), else one region.
@@ -192,6 +247,25 @@ mesh::TetMesh read_gmsh(const std::filesystem::path& path) {
     if (inserted) m.region_names.push_back(name);
     m.tet_regions.push_back(it->second);
   }
+  // A flat or repeated tetrahedron is the file's fault: refuse it by its line, before the
+  // generators' checks (which report a bug of theirs) would see it.
+  std::map<std::array<Index, 4>, long> seen;
+  for (std::size_t t = 0; t < m.tets.size(); ++t) {
+    const auto& e = m.tets[t];
+    double longest = 0.0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) longest = std::max(longest, (m.nodes[e[a]] - m.nodes[e[b]]).norm());
+    const double volume = mesh::tet_volume(m, t);
+    // Zero up to round-off: 6 |V| against the cube of the longest edge (1/sqrt(2) for a regular tet).
+    if (!(6.0 * std::abs(volume) > 1e-12 * longest * longest * longest))
+      throw InputError(file + ":" + std::to_string(tet_line[t]) + ": tetrahedron is degenerate (volume " +
+                       format_g(volume) + " m^3)");
+    auto key = e;
+    std::sort(key.begin(), key.end());
+    if (auto [it, inserted] = seen.try_emplace(key, tet_line[t]); !inserted)
+      throw InputError(file + ":" + std::to_string(tet_line[t]) + ": tetrahedron repeats the one on line " +
+                       std::to_string(it->second));
+  }
   orient_positively(m);
   // Physical surface names by sorted face.
   std::map<std::array<Index, 3>, std::string> face_name;
@@ -201,20 +275,30 @@ mesh::TetMesh read_gmsh(const std::filesystem::path& path) {
     if (it == surface_phys.end() || it->second.empty()) continue;
     const int p = it->second.front();
     const std::string name = surface_names.count(p) ? surface_names[p] : "physical_" + std::to_string(p);
+    // A triangle on dropped nodes cannot be a face of the tetrahedra.
+    bool on_dropped_node = false;
+    for (std::size_t tag : tags) {
+      if (!node_line.count(tag))
+        throw InputError(file + ": triangle refers to node " + std::to_string(tag) + ", which is not defined");
+      if (!node_index.count(tag)) on_dropped_node = true;
+    }
+    if (on_dropped_node) continue;
     if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
     std::array<Index, 3> key{node(tags[0]), node(tags[1]), node(tags[2])};
     std::sort(key.begin(), key.end());
     face_name[key] = name;
   }
-  tag_boundary(m, [&](const std::array<Index, 3>& f) -> std::string {
-    auto key = f;
-    std::sort(key.begin(), key.end());
-    auto it = face_name.find(key);
-    return it == face_name.end() ? std::string("untagged") : it->second;
-  }, order);
-  // Gmsh may store nodes that no tetrahedron uses (geometry points): keep them; they are harmless
-  // for the FE solver only if referenced by nothing, which validate() does not forbid.
-  m.validate(path.string());
+  try {
+    tag_boundary(m, [&](const std::array<Index, 3>& f) -> std::string {
+      auto key = f;
+      std::sort(key.begin(), key.end());
+      auto it = face_name.find(key);
+      return it == face_name.end() ? std::string("untagged") : it->second;
+    }, order);
+  } catch (const RunError& e) {  // a non-manifold mesh: the file's fault here, not a generator's
+    throw InputError(file + ": " + e.what());
+  }
+  m.validate(file);
   return m;
 }
 

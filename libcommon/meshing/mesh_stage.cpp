@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli/tool.hpp"
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
 
@@ -44,6 +45,7 @@ void print_quality(std::ostream& out, const Quality& q) {
 }
 
 void run_mesh_stage(const MeshStageOptions& o, const cli::ToolContext& ctx) {
+  if (o.shape == "gmsh") refuse_same_file(o.output, "--output", {{o.gmsh, "--gmsh"}});
   const mesh::TetMesh m = build_mesh(o);
   m.validate("generated mesh");
   const Quality q = assess(m);

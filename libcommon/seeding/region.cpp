@@ -36,8 +36,8 @@ Region::Region(const RegionSpec& spec) : spec_(spec) {
       break;
     case RegionKind::box:
       for (int a = 0; a < 3; ++a) {
-        if (!(spec.box_upper[a] > spec.box_lower[a])) {
-          throw InputError("--box-lower/--box-upper: expected upper > lower on every axis (m)");
+        if (!(spec.box_upper[a] > spec.box_lower[a]) || !std::isfinite(spec.box_upper[a] - spec.box_lower[a])) {
+          throw InputError("--box-lower/--box-upper: expected finite corners, upper > lower on every axis (m)");
         }
         Eigen::Vector3d n = Eigen::Vector3d::Zero();
         n[a] = 1.0;
@@ -47,8 +47,9 @@ Region::Region(const RegionSpec& spec) : spec_(spec) {
       break;
     case RegionKind::cylinder:
       axis_length_ = spec.cylinder_axis.norm();
-      if (!(axis_length_ > 0.0) || !(spec.cylinder_radius > 0.0)) {
-        throw InputError("--cylinder-axis/--cylinder-radius: expected a non-zero axis and a positive radius (m)");
+      if (!(axis_length_ > 0.0) || !std::isfinite(axis_length_) || !(spec.cylinder_radius > 0.0) ||
+          !std::isfinite(spec.cylinder_radius)) {
+        throw InputError("--cylinder-axis/--cylinder-radius: expected a finite non-zero axis and a finite positive radius (m)");
       }
       axis_unit_ = spec.cylinder_axis / axis_length_;
       // The two end faces are planes; the lateral surface is handled as curved.

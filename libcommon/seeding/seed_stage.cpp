@@ -1,11 +1,14 @@
 #include "seeding/seed_stage.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "cli/tool.hpp"
+#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "io/checkpoint.hpp"
@@ -13,6 +16,13 @@
 namespace solidus::seeding {
 
 namespace {
+
+// A temperature option [degC] in K; InputError naming it unless finite and >= absolute zero.
+double kelvin(double celsius, const char* option) {
+  if (!(std::isfinite(celsius) && celsius >= -273.15))
+    throw InputError(std::string(option) + ": expected a finite temperature >= -273.15 degC");
+  return units::celsius_to_kelvin(celsius);
+}
 
 Eigen::Vector3d vector3(const std::vector<double>& v, const std::string& option) {
   if (v.size() != 3) throw InputError(option + ": expected three values x,y,z in m");
@@ -31,6 +41,19 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
 
 }  // namespace
 
+std::string species_name_problem(const std::string& name) {
+  const bool plain = !name.empty() && name != "." && name != ".." &&
+                     std::all_of(name.begin(), name.end(), [](unsigned char c) {
+                       return std::isalnum(c) || c == '_' || c == '.' || c == '-';
+                     });
+  if (plain) return "";
+  return "species name '" + name + "' must be letters, digits, '_', '.' or '-' (it names an HDF5 group)";
+}
+
+void check_species_name(const std::string& name, const std::string& option) {
+  if (const std::string problem = species_name_problem(name); !problem.empty()) throw InputError(option + ": " + problem);
+}
+
 std::vector<double> parse_optional_point(const std::string& text, const std::string& option) {
   if (text.empty()) return {};
   const Eigen::Vector3d p = cli::parse_point(text, option);
@@ -46,12 +69,29 @@ SeedSpec seed_spec_from(const SeedStageOptions& o, const materials::Material& ma
   s.support_factor = o.support_factor;
   s.couple_to_fe = o.couple_to_fe;
   s.region.kind = region_kind_from_string(o.region);
+  // Options of another region would be ignored: refused, so that a run does what it says.
+  const bool threshold = s.region.kind == RegionKind::threshold, box = s.region.kind == RegionKind::box,
+             cylinder = s.region.kind == RegionKind::cylinder;
+  if (o.threshold_C && !threshold) throw InputError("--threshold-C: only with --region threshold (not " + o.region + ")");
+  // margin_K's default is in every stored configuration: only another value contradicts.
+  if (o.margin_K != SeedStageOptions{}.margin_K) {
+    if (!threshold) throw InputError("--margin-K: only with --region threshold (not " + o.region + ")");
+    if (o.threshold_C) throw InputError("--margin-K: not used with --threshold-C (the threshold is given)");
+  }
+  if (!box && !o.box_lower.empty()) throw InputError("--box-lower: only with --region box (not " + o.region + ")");
+  if (!box && !o.box_upper.empty()) throw InputError("--box-upper: only with --region box (not " + o.region + ")");
+  if (!cylinder && !o.cylinder_base.empty())
+    throw InputError("--cylinder-base: only with --region cylinder (not " + o.region + ")");
+  if (!cylinder && !o.cylinder_axis.empty())
+    throw InputError("--cylinder-axis: only with --region cylinder (not " + o.region + ")");
+  if (!cylinder && o.cylinder_radius != 0.0)
+    throw InputError("--cylinder-radius: only with --region cylinder (not " + o.region + ")");
   switch (s.region.kind) {
     case RegionKind::whole:
       break;
     case RegionKind::threshold:
       if (!(o.margin_K >= 0.0)) throw InputError("--margin-K: expected a non-negative temperature difference");
-      s.region.threshold = o.threshold_C ? units::celsius_to_kelvin(*o.threshold_C) : material.solidus - o.margin_K;
+      s.region.threshold = o.threshold_C ? kelvin(*o.threshold_C, "--threshold-C") : material.solidus - o.margin_K;
       break;
     case RegionKind::box:
       s.region.box_lower = vector3(o.box_lower, "--box-lower");
@@ -82,10 +122,9 @@ SeedStageSummary run_seed_stage(const SeedStageOptions& o, const cli::ToolContex
   Progress quiet_progress(true);
   Progress& progress = ctx.progress ? *ctx.progress : quiet_progress;
   if (o.output.empty()) throw InputError("--output: expected a file name");
-  if (std::filesystem::exists(o.output) && std::filesystem::exists(o.input) &&
-      std::filesystem::equivalent(o.output, o.input)) {
-    throw InputError("--output: must differ from the input " + o.input.string() + " (a stage never changes its input)");
-  }
+  // Before anything is written: the output must not replace an input.
+  refuse_same_file(o.output, "--output", {{o.input, "--input"}, {o.material, "--material"}});
+  check_species_name(o.species, "--species");
   const materials::Material material = materials::load_material(o.material);
   const auto enthalpy = material.enthalpy(materials::enthalpy_model_from_string(o.enthalpy_model));
   const SeedSpec spec = seed_spec_from(o, material);
@@ -111,7 +150,8 @@ SeedStageSummary run_seed_stage(const SeedStageOptions& o, const cli::ToolContex
     carried.particles.clear();
   } else {
     if (!o.temperature_C) throw InputError("--temperature-C: needed for a mesh-stage input " + o.input.string() + " (it has no temperature)");
-    nodal_t.assign(mesh.node_count(), units::celsius_to_kelvin(*o.temperature_C));
+    if (o.step >= 0) throw InputError("--step: " + o.input.string() + " is a mesh-stage input, which has no snapshots");
+    nodal_t.assign(mesh.node_count(), kelvin(*o.temperature_C, "--temperature-C"));
     carried.nodal["temperature"] = io::Field{"K", nodal_t, 1};
   }
   const std::int64_t source_step = carried.step;

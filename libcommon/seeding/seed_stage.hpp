@@ -54,6 +54,10 @@ SeedSpec seed_spec_from(const SeedStageOptions& options, const materials::Materi
 
 SeedStageSummary run_seed_stage(const SeedStageOptions& options, const cli::ToolContext& context);
 
+// InputError naming `option` unless `name` is of [A-Za-z0-9_.-]+ (it becomes /data/<step>/particles/<name>).
+void check_species_name(const std::string& name, const std::string& option);
+std::string species_name_problem(const std::string& name);  // "" when the name is fine
+
 // "x,y,z" (m) -> three values; "" -> none. InputError naming `option` otherwise.
 std::vector<double> parse_optional_point(const std::string& text, const std::string& option);
 

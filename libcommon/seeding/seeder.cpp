@@ -32,8 +32,9 @@ SeedResult seed_particles(const TetLocator& locator, const std::vector<double>& 
     throw InputError("temperature: expected " + std::to_string(mesh.nodes.size()) +
                      " nodal values (one per mesh node), got " + std::to_string(nodal_t.size()));
   }
-  if (!(spec.h_factor > 0.0)) throw InputError("--h-factor: expected a positive number");
-  if (!(spec.support_factor > 0.0)) throw InputError("--support-factor: expected a positive number");
+  if (!(spec.h_factor > 0.0) || !std::isfinite(spec.h_factor)) throw InputError("--h-factor: expected a finite number > 0");
+  if (!(spec.support_factor > 0.0) || !std::isfinite(spec.support_factor))
+    throw InputError("--support-factor: expected a finite number > 0");
   const Region region(spec.region);
   // The lattice is anchored at the mesh's lower corner (half a step in), whatever the region,
   // so a sub-region's particles are a subset of the whole mesh's.

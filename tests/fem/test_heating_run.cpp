@@ -136,11 +136,11 @@ TEST(HeatTool, ResumeEqualsUninterruptedRun) {
   EXPECT_EQ(test::h5diff(dir / "whole.h5", dir / "refactorised.h5", "/data", &out), 1);
   io::CheckpointReader whole(dir / "whole.h5", {io::Stage::heat});
   EXPECT_EQ(whole.steps().size(), 9u);  // t = 0, 1, ..., 7 s and the end, 7.6 s
-  // A state that does not fit the options: one line naming the file, exit 2.
+  // Another mesh than the run's: one line naming the file and the option, exit 2.
   const auto fine = dir / "fine.h5";
   ASSERT_EQ(test::run_command(mesh_command(fine, 0.002), &out), 0) << out;
   EXPECT_EQ(test::run_command(heat_command(fine, dir / "bad.h5", "--resume " + (dir / "part.h5").string()), &out), 2) << out;
-  EXPECT_NE(out.find("part.h5: /state/heat/temperature"), std::string::npos) << out;
+  EXPECT_NE(out.find("part.h5: the run was made with input="), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.h5"));
 }
 

@@ -179,3 +179,106 @@ TEST(SeedStage, ParsesPoints) {
   EXPECT_THROW(parse_optional_point("1,2,x", "--p"), InputError);
   EXPECT_THROW(parse_optional_point("1,2,3,4", "--p"), InputError);
 }
+
+namespace {
+// run_seed_stage's InputError message, or "(no error)".
+std::string seed_error(const SeedStageOptions& o) {
+  try {
+    run_seed_stage(o, cli::ToolContext{"solidus-seed", "", true, nullptr});
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(SeedStage, RefusesToOverwriteItsMaterial) {
+  test::TempDir dir;
+  write_heat_checkpoint(dir.path());
+  auto o = default_options(dir.path());
+  const auto material = dir / "m.csv";
+  std::filesystem::copy_file(SOLIDUS_C45_FILE, material);
+  const auto size = std::filesystem::file_size(material);
+  o.material = material;
+  o.output = material;
+  EXPECT_NE(seed_error(o).find("--output is the same file as --material"), std::string::npos) << seed_error(o);
+  EXPECT_EQ(std::filesystem::file_size(material), size);
+  o.output = dir.path() / "." / "heat.h5";
+  EXPECT_NE(seed_error(o).find("--output is the same file as --input"), std::string::npos) << seed_error(o);
+}
+
+// Options of another region (or a threshold with a margin) would be ignored: refused.
+TEST(SeedStage, RefusesOptionsTheRegionDoesNotUse) {
+  test::TempDir dir;
+  write_heat_checkpoint(dir.path());
+  auto o = default_options(dir.path());
+  o.region = "whole";
+  o.threshold_C = 1400.0;
+  EXPECT_NE(seed_error(o).find("--threshold-C: only with --region threshold (not whole)"), std::string::npos) << seed_error(o);
+  o = default_options(dir.path());
+  o.box_lower = {0.0, 0.0, 0.0};
+  EXPECT_NE(seed_error(o).find("--box-lower: only with --region box (not threshold)"), std::string::npos) << seed_error(o);
+  o = default_options(dir.path());
+  o.cylinder_radius = 0.002;
+  EXPECT_NE(seed_error(o).find("--cylinder-radius: only with --region cylinder"), std::string::npos) << seed_error(o);
+  o = default_options(dir.path());
+  o.threshold_C = 1400.0;
+  o.margin_K = 10.0;
+  EXPECT_NE(seed_error(o).find("--margin-K: not used with --threshold-C"), std::string::npos) << seed_error(o);
+  o.margin_K = SeedStageOptions{}.margin_K;  // the default, as in every stored configuration
+  EXPECT_EQ(seed_error(o), "(no error)");
+  o = default_options(dir.path());
+  o.threshold_C = -400.0;
+  EXPECT_NE(seed_error(o).find("--threshold-C: expected a finite temperature >= -273.15 degC"), std::string::npos)
+      << seed_error(o);
+  o = default_options(dir.path());
+  o.species = "a/b";
+  EXPECT_NE(seed_error(o).find("--species: species name 'a/b' must be"), std::string::npos) << seed_error(o);
+}
+
+TEST(SeedStage, RefusesAStepForAMeshStageInput) {
+  test::TempDir dir;
+  meshing::CylinderSpec cs;
+  cs.diameter = 0.004;
+  cs.length = 0.004;
+  cs.element_size = 0.001;
+  io::Header header;
+  header.stage = io::Stage::mesh;
+  header.tool = "test-mesh";
+  {
+    io::CheckpointWriter w(dir / "mesh.h5", header);
+    w.write_mesh(meshing::make_cylinder(cs));
+    w.commit();
+  }
+  SeedStageOptions o;
+  o.input = dir / "mesh.h5";
+  o.output = dir / "seed.h5";
+  o.material = SOLIDUS_C45_FILE;
+  o.dp = 0.5e-3;
+  o.region = "whole";
+  o.temperature_C = 1500.0;
+  o.step = 3;
+  EXPECT_NE(seed_error(o).find("--step: " + o.input.string() + " is a mesh-stage input"), std::string::npos) << seed_error(o);
+  o.temperature_C = -300.0;
+  o.step = -1;
+  EXPECT_NE(seed_error(o).find("--temperature-C: expected a finite temperature"), std::string::npos) << seed_error(o);
+  o.temperature_C = 1500.0;
+  EXPECT_EQ(seed_error(o), "(no error)");
+}
+
+TEST(SeedTool, RefusesBadNumbersAndSpeciesNames) {
+  test::TempDir dir;
+  write_heat_checkpoint(dir.path());
+  std::string out;
+  const std::string base = std::string(SOLIDUS_SEED_EXE) + " --quiet --input " + (dir / "heat.h5").string() +
+                           " --material " + SOLIDUS_C45_FILE + " --output " + (dir / "seed.h5").string() + " --dp 4e-4 ";
+  for (const char* bad : {"--h-factor inf", "--support-factor inf", "--region cylinder --cylinder-base 0,0,0 "
+                          "--cylinder-axis 0,0,0.01 --cylinder-radius inf", "--threshold-C -400", "--temperature-C -300",
+                          "--species ''", "--species a/b", "--region whole --threshold-C 1400"}) {
+    EXPECT_EQ(test::run_command(base + bad, &out), 2) << bad << ": " << out;
+  }
+  EXPECT_NE(out.find("--threshold-C"), std::string::npos) << out;
+  EXPECT_EQ(test::run_command(base + "--species a/b", &out), 2) << out;
+  EXPECT_NE(out.find("--species"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "seed.h5"));
+}

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
        "probe, energy-balance and control series, and the state for --resume. A step that does not converge "
        "stops the run (exit 1), keeping its snapshots and last state."},
       [&](CLI::App& app) {
+        using solidus::cli::celsius;
         using solidus::cli::non_negative;
         using solidus::cli::positive;
         app.add_option("-i,--input", o.input, "Input mesh checkpoint (stage mesh)")->required();
@@ -24,19 +25,21 @@ int main(int argc, char** argv) {
         app.add_option("--material", o.material, "Material file (docs/materials.md)")->required();
         app.add_option("--resume", o.resume,
                        "Continue the run stored in this heat checkpoint from its /state/heat (written with "
-                       "each snapshot; same options, a longer --programme or a larger --max-steps); the output "
+                       "each snapshot; the same options but for a longer --programme or --end-time, a larger --max-steps, "
+                       "and --dt-min and the Newton settings for a step that did not converge: others are refused); the output "
                        "then holds the whole run, bitwise as an uninterrupted run would")
             ->check(CLI::ExistingFile);
         app.add_option("--max-steps", o.max_steps,
                        "Stop at this step number [1] (0: at the programme's end); the last state is kept")
-            ->capture_default_str()->check(CLI::NonNegativeNumber);
+            ->capture_default_str()->check(solidus::cli::non_negative());
         app.add_option("--enthalpy-model", o.enthalpy_model,
                        "seed (Eqs. 9-10, constant c_p,s / c_p,l) | tabulated (integrated c_p table)")
             ->capture_default_str()->check(CLI::IsMember({"seed", "tabulated"}));
-        app.add_option("--initial-C", o.initial_C, "Uniform initial temperature [degC]")->capture_default_str();
+        app.add_option("--initial-C", o.initial_C, "Uniform initial temperature [degC]")->capture_default_str()
+            ->check(celsius());
         app.add_option("--programme", o.programme,
                        "Control-thermocouple programme: 'ramp RATE[degC/s] TARGET[degC]', 'hold S[s]', "
-                       "'off S[s]' (power off), separated by ';'")->capture_default_str();
+                       "'off S[s]' (power off), separated by ';' (not with --fixed-voltage)")->capture_default_str();
         app.add_option("--fixed-voltage", o.fixed_voltage,
                        "Open loop: constant voltage across the electrodes [V] (0: use the controller)")
             ->capture_default_str()->check(non_negative());
@@ -51,23 +54,24 @@ int main(int argc, char** argv) {
         app.add_option("--newton-tolerance-K", o.newton_tolerance_K,
                        "Nonlinear tolerance: largest temperature update [K]")->capture_default_str()->check(positive());
         app.add_option("--newton-max-iterations", o.newton_max_iterations, "Nonlinear iterations per step [1]")
-            ->capture_default_str()->check(CLI::PositiveNumber);
-        app.add_option("--radiation-tags", o.radiation_tags, "Boundary tags that radiate (separated by spaces or commas)")->capture_default_str();
+            ->capture_default_str()->check(solidus::cli::positive());
+        app.add_option("--radiation-tags", o.radiation_tags, "Boundary tags that radiate (separated by spaces or commas; each once)")->capture_default_str();
         app.add_option("--emissivity", o.emissivity, "Surface emissivity [1]")->capture_default_str()
-            ->check(CLI::Range(0.0, 1.0));
+            ->check(solidus::cli::finite())->check(CLI::Range(0.0, 1.0));
         app.add_option("--ambient-C", o.ambient_C, "Radiation ambient (chamber wall) temperature [degC]")
-            ->capture_default_str();
-        app.add_option("--contact-tags", o.contact_tags, "Boundary tags in contact with the grips (separated by spaces or commas)")
+            ->capture_default_str()->check(celsius());
+        app.add_option("--contact-tags", o.contact_tags, "Boundary tags in contact with the grips (separated by spaces or commas; each once)")
             ->capture_default_str();
         app.add_option("--contact-h", o.contact_h, "Specimen-grip heat transfer coefficient [W/(m^2 K)]")
             ->capture_default_str()->check(non_negative());
-        app.add_option("--grip-C", o.grip_C, "Grip (water-cooled copper) temperature [degC]")->capture_default_str();
-        app.add_option("--convection-tags", o.convection_tags, "Boundary tags with convection (separated by spaces or commas; none by default)")
+        app.add_option("--grip-C", o.grip_C, "Grip (water-cooled copper) temperature [degC]")->capture_default_str()
+            ->check(celsius());
+        app.add_option("--convection-tags", o.convection_tags, "Boundary tags with convection (separated by spaces or commas, each once; none by default)")
             ->capture_default_str();
         app.add_option("--convection-h", o.convection_h, "Convection coefficient [W/(m^2 K)]")->capture_default_str()
             ->check(non_negative());
         app.add_option("--convection-ambient-C", o.convection_ambient_C, "Convection fluid temperature [degC]")
-            ->capture_default_str();
+            ->capture_default_str()->check(celsius());
         app.add_option("--electrode-high", o.electrode_high, "Boundary tag held at the applied voltage")
             ->capture_default_str();
         app.add_option("--electrode-low", o.electrode_low, "Boundary tag held at 0 V")->capture_default_str();
@@ -83,7 +87,7 @@ int main(int argc, char** argv) {
         app.add_option("--control-point", o.control_point,
                        "Control thermocouple position x,y,z [m] (Gleeble: welded on the surface at mid-span)")
             ->capture_default_str();
-        app.add_option("--probe", o.probes, "Virtual thermocouple NAME:x,y,z [m] (repeatable)")->capture_default_str();
+        app.add_option("--probe", o.probes, "Virtual thermocouple NAME:x,y,z [m] (repeatable; NAME of letters, digits, _ . -, not time or control)")->capture_default_str();
         app.add_option("--snapshot-interval", o.snapshot_interval,
                        "Simulated time between temperature snapshots [s] (first and last always kept)")
             ->capture_default_str()->check(positive());

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
     app.add_option("--output,-o", o.output, "Seed checkpoint to write (an .xmf is written beside it)")->required();
     app.add_option("--material,-m", o.material, "Material file (docs/materials.md)")
         ->required()->check(CLI::ExistingFile);
-    app.add_option("--step", o.step, "Heating snapshot to seed from [step number]; -1 = the last")
+    app.add_option("--step", o.step, "Heating snapshot to seed from [step number]; -1 = the last (heat-stage input)")
         ->capture_default_str();
     app.add_option("--enthalpy-model", o.enthalpy_model,
                    "H(T): 'tabulated' (integral of the c_p table + latent heat) or 'seed' (Eqs. 9-10)")
@@ -43,10 +43,10 @@ int main(int argc, char** argv) {
                    "Where particles go: threshold (T >= --threshold-C), whole, box, cylinder")
         ->check(CLI::IsMember({"threshold", "whole", "box", "cylinder"}))->capture_default_str();
     threshold_opt = app.add_option("--threshold-C", threshold_C,
-                                   "Region threshold [degC]; default: the material's solidus - --margin-K")
-                        ->default_str("");
+                                   "Region threshold [degC] (--region threshold); default: the material's solidus - --margin-K")
+                        ->default_str("")->check(solidus::cli::celsius());
     app.add_option("--margin-K", o.margin_K,
-                   "Default threshold below the solidus [K] (keeps a rim of solid around the mushy zone)")
+                   "Default threshold below the solidus [K] (keeps a rim of solid around the mushy zone; not with --threshold-C)")
         ->check(solidus::cli::non_negative())->capture_default_str();
     app.add_option("--box-lower", box_lower_text, "Clip box lower corner x,y,z [m] (--region box)")
         ->default_str("");
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
                    "Clip cylinder: vector from that end's centre to the other's x,y,z [m] (--region cylinder)")
         ->default_str("");
     app.add_option("--cylinder-radius", o.cylinder_radius, "Clip cylinder radius [m] (--region cylinder)")
-        ->default_str("");
+        ->default_str("")->check(solidus::cli::positive());
     app.add_option("--lattice", o.lattice, "Lattice: sc (simple cubic) or hcp (hexagonal close-packed)")
         ->check(CLI::IsMember({"sc", "hcp"}))->capture_default_str();
     app.add_option("--dp", o.dp, "Lattice spacing (nearest-neighbour distance) [m]")
@@ -72,8 +72,10 @@ int main(int argc, char** argv) {
     app.add_flag("--no-coupling", no_coupling, "Do not fix particles to FE nodes around the region");
     temperature_opt = app.add_option("--temperature-C", temperature_C,
                                      "Uniform temperature [degC] for a mesh-stage input (tests; no default)")
-                        ->default_str("");
-    app.add_option("--species", o.species, "Particle species name in the checkpoint")->capture_default_str();
+                        ->default_str("")->check(solidus::cli::celsius());
+    app.add_option("--species", o.species, "Particle species name in the checkpoint (letters, digits, _ . -)")
+        ->capture_default_str()
+        ->check(CLI::Validator([](std::string& name) { return solidus::seeding::species_name_problem(name); }, "NAME"));
   };
 
   auto run = [&](const solidus::cli::ToolContext& ctx) {
