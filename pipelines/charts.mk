@@ -66,5 +66,13 @@ heating: $(FIG)/heating_gleeble_c45.png
 $(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 $(TOP)/cases/gleeble-c45/plot.py
 	$(PY) $(TOP)/cases/gleeble-c45/plot.py $< $@
 
-$(RUNS)/gleeble-c45/heat.h5:
+# The Gleeble pipeline decides whether heat.h5 is out of date (its mesh, parameters, material,
+# tool): FORCE makes this rule ask it every time, and make then re-reads heat.h5's time, so the
+# chart is redrawn only when the sub-make did rebuild it. (Under `make -n` the sub-make lists
+# what it would rebuild, but this make cannot know that heat.h5 would change: the chart's own
+# line shows only when the chart is out of date already.)
+$(RUNS)/gleeble-c45/heat.h5: FORCE
 	$(MAKE) -f $(TOP)/pipelines/gleeble-c45.mk OUT=$(RUNS)/gleeble-c45 heat
+
+.PHONY: FORCE
+FORCE:

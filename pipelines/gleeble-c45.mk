@@ -10,7 +10,11 @@
 # editing one stage's parameters re-runs that stage and what follows, nothing before it.
 # Today the chain is mesh -> heat -> seed; SPH solidification and pore extraction of this scene
 # join it with the hybrid FE-SPH stage (see docs/).
-include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
+#
+# This file's own name, taken before any include: MAKEFILE_LIST grows with every include, so
+# $(lastword $(MAKEFILE_LIST)) in a recipe (expanded when it runs) names conventions.mk.
+THIS_MAKEFILE := $(abspath $(lastword $(MAKEFILE_LIST)))
+include $(dir $(THIS_MAKEFILE))conventions.mk
 
 CASE := $(TOP)/cases/gleeble-c45
 OUT  ?= $(TOP)/runs/gleeble-c45
@@ -55,12 +59,20 @@ resume-heat:
 	  --input $(OUT)/mesh.h5 --resume $(OUT)/heat.h5.stopped --output $(OUT)/heat.h5)
 	rm -f $(OUT)/heat.h5.stopped
 
+# restart-from-<stage> deletes that stage's output and every later one, then makes all.
+# Deleting the stage's own file alone would do nothing: under .SECONDARY (conventions.mk) make
+# does not remake a missing intermediate file while what was made from it is still newer than
+# its other prerequisites. The rm stays on a line of its own: make runs a recipe line that
+# mentions $(MAKE) even under `make -n`, so `rm ... && $(MAKE) ...` would delete on a dry run.
 restart-from-mesh:
-	rm -f $(OUT)/mesh.h5* && $(MAKE) -f $(lastword $(MAKEFILE_LIST)) all
+	rm -f $(OUT)/mesh.h5* $(OUT)/heat.h5* $(OUT)/seed.h5* $(OUT)/summary.txt
+	$(MAKE) -f $(THIS_MAKEFILE) all
 restart-from-heat:
-	rm -f $(OUT)/heat.h5* && $(MAKE) -f $(lastword $(MAKEFILE_LIST)) all
+	rm -f $(OUT)/heat.h5* $(OUT)/seed.h5* $(OUT)/summary.txt
+	$(MAKE) -f $(THIS_MAKEFILE) all
 restart-from-seed:
-	rm -f $(OUT)/seed.h5* && $(MAKE) -f $(lastword $(MAKEFILE_LIST)) all
+	rm -f $(OUT)/seed.h5* $(OUT)/summary.txt
+	$(MAKE) -f $(THIS_MAKEFILE) all
 
 clean:
 	rm -rf $(OUT)

@@ -1,9 +1,37 @@
 #include "io/describe.hpp"
 
 #include <algorithm>
+#include <ostream>
 #include <sstream>
 
 namespace solidus::io {
+
+namespace {
+
+// A pores checkpoint's result in one line: the series alone would show only column names.
+void describe_porosity(std::ostream& o, const CheckpointReader& r) {
+  const auto& f = r.file();
+  o << "  porosity:   ";
+  if (f.has_attr("/", "total_porosity_percent")) o << f.attr_double("/", "total_porosity_percent") << " % total";
+  const auto series = r.series_names();
+  if (std::find(series.begin(), series.end(), "porosity") != series.end()) {
+    const Series s = r.read_series("porosity");
+    const auto has = [&](const char* c) { return std::find(s.names.begin(), s.names.end(), c) != s.names.end(); };
+    if (s.rows() > 0 && has("pore_count")) {
+      const auto n = static_cast<long long>(s.column("pore_count").front());
+      o << ", " << n << " pore" << (n == 1 ? "" : "s");
+    }
+    if (s.rows() > 0 && has("pore_volume")) o << ", " << s.column("pore_volume").front() * 1e9 << " mm^3";
+    if (s.rows() > 0 && has("envelope_volume"))
+      o << " in an envelope of " << s.column("envelope_volume").front() * 1e9 << " mm^3";
+  }
+  if (f.has_attr("/", "envelope")) o << " (" << f.attr_string("/", "envelope") << ")";
+  if (f.has_attr("/", "source_step")) o << ", step " << f.attr_int("/", "source_step");
+  o << "\n";
+  if (f.has_attr("/", "vdb_file")) o << "    grids: " << f.attr_string("/", "vdb_file") << " (path relative to this file's folder)\n";
+}
+
+}  // namespace
 
 std::string describe(const CheckpointReader& r, bool verbose) {
   std::ostringstream o;
@@ -88,6 +116,7 @@ std::string describe(const CheckpointReader& r, bool verbose) {
     }
   }
   const auto& f = r.file();
+  if (r.stage() == Stage::pores) describe_porosity(o, r);
   const auto solvers = f.children("/state");
   if (!solvers.empty()) {
     o << "  resume state:";

@@ -1,6 +1,7 @@
 // The command-line convention, checked on solidus-info (every tool shares cli::run_tool).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 
 #include "io/checkpoint.hpp"
@@ -58,6 +59,50 @@ TEST(SolidusInfo, ExitsTwoOnAFileThatIsNotACheckpoint) {
   EXPECT_EQ(run_command(info + " " + (dir / "x.h5").string(), &out), 2);
   EXPECT_NE(out.find("not an HDF5 file"), std::string::npos) << out;
   EXPECT_EQ(run_command(info + " " + (dir / "absent.h5").string(), &out), 2);
+}
+
+// Every readable file is described even when one before it is bad; each bad one is one line
+// on stderr and the exit code is 2 at the end.
+TEST(SolidusInfo, DescribesEveryReadableFileAndReportsEachBadOne) {
+  TempDir dir;
+  write_sample(dir / "a.h5");
+  write_sample(dir / "b.h5");
+  std::ofstream(dir / "help.txt") << "not a checkpoint";
+  std::string out;
+  EXPECT_EQ(run_command(info + " " + (dir / "a.h5").string() + " " + (dir / "help.txt").string() + " " +
+                            (dir / "absent.h5").string() + " " + (dir / "b.h5").string(),
+                        &out),
+            2)
+      << out;
+  EXPECT_NE(out.find((dir / "a.h5").string() + ": Solidus checkpoint"), std::string::npos) << out;
+  EXPECT_NE(out.find((dir / "b.h5").string() + ": Solidus checkpoint"), std::string::npos) << out;
+  EXPECT_NE(out.find("solidus-info: " + (dir / "help.txt").string() + ": not an HDF5 file"), std::string::npos) << out;
+  EXPECT_NE(out.find("solidus-info: " + (dir / "absent.h5").string() + ": no such file"), std::string::npos) << out;
+  EXPECT_NE(out.find("2 of 4 files are not readable checkpoints"), std::string::npos) << out;
+}
+
+// A pores checkpoint's result, not only its column names.
+TEST(SolidusInfo, DescribesThePorosityOfAPoresCheckpoint) {
+  TempDir dir;
+  {
+    io::CheckpointWriter w(dir / "p.pores.h5", {io::Stage::pores, "solidus-test", "", {}});
+    io::Series totals;
+    for (const char* c : {"total_porosity", "pore_count", "pore_volume", "envelope_volume"}) totals.add_column(c, "1");
+    totals.add_row({2.044, 3, 5.5e-7, 2.7e-5});
+    w.write_series("porosity", totals);
+    w.file().set_attr("/", "total_porosity_percent", 2.044);
+    w.file().set_attr("/", "vdb_file", std::string("p.vdb"));
+    w.file().set_attr("/", "envelope", std::string("closed particle cloud"));
+    w.file().set_attr("/", "source_step", std::int64_t{40});
+    w.commit();
+  }
+  std::string out;
+  ASSERT_EQ(run_command(info + " " + (dir / "p.pores.h5").string(), &out), 0) << out;
+  EXPECT_NE(out.find("porosity:   2.044 % total, 3 pores, 550 mm^3 in an envelope of 27000 mm^3 "
+                     "(closed particle cloud), step 40"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("grids: p.vdb"), std::string::npos) << out;
 }
 
 TEST(ToolConvention, HelpVersionConfigAndUsageErrors) {

@@ -15,3 +15,10 @@ add_test(NAME Pipeline.MakeKeepsAStoppedStageForResume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_make_stopped_stage.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/tools)
 set_tests_properties(Pipeline.MakeKeepsAStoppedStageForResume PROPERTIES LABELS pipeline TIMEOUT 600)
+# restart-from-heat of the default pipeline: `make -n` deletes nothing, the real run rebuilds
+# heat and seed (not the mesh) on a coarse copy of the case; charts.mk's heating chart sees a
+# changed mesh.h5 through the pipeline's own rules.
+add_test(NAME Pipeline.MakeRestartFromHeat
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_make_restart.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_BINARY_DIR}/tools)
+set_tests_properties(Pipeline.MakeRestartFromHeat PROPERTIES LABELS pipeline TIMEOUT 600)

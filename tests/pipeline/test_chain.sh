@@ -24,7 +24,7 @@ run_chain() {
   "$bin/solidus-sph/solidus-sph" -q --input "$out/seed.h5" --max-steps 40 --snapshot-every 20 \
     --sound-speed 10 --output "$out/sph.h5"
   "$bin/solidus-pores/solidus-pores" -q --input "$out/sph.h5" --material "$material" \
-    --output "$out/pores.vdb" > "$out/pores.txt"
+    --output "$out/pores.vdb" --summary "$out/pores.h5" > "$out/pores.txt"
 }
 
 # Both runs use the same paths (the paths are part of each file's config and provenance).

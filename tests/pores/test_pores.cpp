@@ -6,6 +6,7 @@
 #include <omp.h>
 #include <openvdb/openvdb.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,9 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <unistd.h>
 
@@ -79,7 +83,35 @@ TEST(Porosity, DenseCylinderHasNoPores) {
               p.size(), r.envelope_volume, lattice_volume,
               100.0 * (r.envelope_volume / lattice_volume - 1.0), 100.0 * r.mean_void_fraction,
               100.0 * r.core_void_fraction);
-  EXPECT_NEAR(r.envelope_volume / lattice_volume, 1.0, 0.03);
+  EXPECT_NEAR(r.envelope_volume / lattice_volume, 1.0, 1e-12) << "no pores: the envelope is the particles' volume";
+  EXPECT_NEAR(r.envelope_voxel_volume / lattice_volume, 1.0, 0.03);
+}
+
+// The porosity's denominator must not depend on where the voxel grid falls: on a 30^3 lattice
+// with a central void (R = 5 dp, 552 particles removed) the closed cloud's voxel count swings
+// by 5 % between two voxel sizes one ulp apart; the envelope (particle volume + pores) does not.
+TEST(Porosity, EnvelopeDoesNotDependOnTheGridPlacement) {
+  LatticeSpec s;
+  s.dp = dp;
+  s.box_size = Eigen::Vector3d(30, 30, 30) * dp;
+  s.voids = {{Eigen::Vector3d(15, 15, 15) * dp, 5.0 * dp}};
+  const auto p = make_lattice(s);
+  ASSERT_EQ(p.size(), 27000u - 552u);
+  ExtractOptions a, b;
+  a.voxel_size = 0.5 * dp;
+  b.voxel_size = std::nextafter(0.5 * dp, 0.0);
+  const PorosityResult ra = extract_porosity(p, nullptr, nullptr, a);
+  const PorosityResult rb = extract_porosity(p, nullptr, nullptr, b);
+  std::printf("envelope %.6g / %.6g mm^3 (voxel count %.6g / %.6g mm^3), porosity %.5g / %.5g %% (lattice 2.0444 %%)\n",
+              ra.envelope_volume * 1e9, rb.envelope_volume * 1e9, ra.envelope_voxel_volume * 1e9,
+              rb.envelope_voxel_volume * 1e9, ra.total_porosity_percent, rb.total_porosity_percent);
+  // The set-up does show the grid's effect (else this test would check nothing).
+  EXPECT_GT(std::abs(ra.envelope_voxel_volume / rb.envelope_voxel_volume - 1.0), 0.01);
+  EXPECT_NEAR(ra.envelope_volume / rb.envelope_volume, 1.0, 1e-9);
+  EXPECT_NEAR(ra.total_porosity_percent / rb.total_porosity_percent, 1.0, 1e-9);
+  const double particle_volume = double(p.size()) * dp * dp * dp;
+  EXPECT_NEAR(ra.envelope_volume, particle_volume + ra.pore_volume, 1e-12 * particle_volume);
+  EXPECT_NEAR(ra.total_porosity_percent, 100.0 * 552.0 / 27000.0, 0.01);
 }
 
 TEST(Porosity, SphericalVoidsFoundWithVolumeAndCentroid) {
@@ -224,10 +256,10 @@ TEST(Porosity, MeshWithoutParticlesIsDenseFeSolid) {
   EXPECT_NEAR(r.pores[0].volume / sphere_volume(4.0 * dp), 1.0, 0.10);
   EXPECT_NEAR(r.total_porosity_percent, 100.0 * r.pores[0].volume / v, 1e-9);
   // The FE-only part of the mesh adds no void: the void volume over the specimen equals the
-  // void volume of the same particles without a mesh.
+  // void volume of the same particles without a mesh (whose mean is over the envelope's voxels).
   const PorosityResult alone = extract_porosity(p, nullptr, nullptr, {});
-  EXPECT_NEAR(r.mean_void_fraction * r.envelope_volume / (alone.mean_void_fraction * alone.envelope_volume), 1.0,
-              1e-9);
+  EXPECT_NEAR(r.mean_void_fraction * r.envelope_volume / (alone.mean_void_fraction * alone.envelope_voxel_volume),
+              1.0, 1e-9);
 }
 
 TEST(Porosity, ResultsDoNotDependOnThreadCount) {
@@ -506,6 +538,14 @@ TEST_F(PoresStage, BadInputsAreInputErrors) {
   o.step = 7;
   EXPECT_THROW(run_pores(o, {}), InputError);
   o.step = -1;
+  // Values no CLI validator lets through, when the library is called directly: refused, and an
+  // absurd closing radius is not cast to an integer (undefined behaviour) on the way.
+  o.extract.voxel_size = std::nan("");
+  EXPECT_THROW(run_pores(o, {}), InputError);
+  o.extract.voxel_size = 0.0;
+  o.extract.closing_radius = 1e300;
+  EXPECT_THROW(run_pores(o, {}), InputError);
+  o.extract.closing_radius = 0.0;
   o.input = scratch("missing.h5");
   EXPECT_THROW(run_pores(o, {}), InputError);
   EXPECT_FALSE(std::filesystem::exists(scratch("x.vdb")));
@@ -523,6 +563,153 @@ TEST_F(PoresStage, CommandLineTool) {
   EXPECT_NE(out.find("Found 1 pore"), std::string::npos) << out;
   run_command(std::string(SOLIDUS_PORES_EXE) + " -i /nonexistent.h5 -o " + scratch("y.vdb").string(), &rc);
   EXPECT_EQ(WEXITSTATUS(rc), 2);
+}
+
+// The names in a folder, sorted: a refused run leaves nothing, not even a temporary file.
+std::vector<std::string> listing(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// A folder holding only a copy of the input, in.h5.
+std::filesystem::path folder_with_input(const std::string& name, const std::filesystem::path& input) {
+  const auto dir = scratch(name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(input, dir / "in.h5");
+  return dir;
+}
+
+// solidus-pores run in `dir`, so that the paths are spelt as a user types them.
+std::string pores_in(const std::filesystem::path& dir, const std::string& args, int* rc) {
+  const std::string out =
+      run_command("cd '" + dir.string() + "' && " + std::string(SOLIDUS_PORES_EXE) + " -q " + args, rc);
+  *rc = WEXITSTATUS(*rc);
+  return out;
+}
+
+// Outputs that are the input (however spelt), the same file as each other, or in a missing
+// folder: exit 2 with one line naming the options, before any work, nothing written.
+TEST_F(PoresStage, ClashingOrUnwritableOutputsAreRefusedUpFront) {
+  const auto dir = folder_with_input("clash", input);
+  const std::string before = file_bytes(dir / "in.h5");
+  const std::pair<const char*, const char*> cases[] = {
+      {"-i in.h5 -o x.vdb --table ./in.h5", "./in.h5: --table is the same file as --input (in.h5)"},
+      {"-i ./in.h5 -o x.vdb --summary in.h5", "in.h5: --summary is the same file as --input (./in.h5)"},
+      {"-i in.h5 -o y.vdb --table y.vdb", "y.vdb: --table is the same file as --output (y.vdb)"},
+      {"-i in.h5 -o z.vdb --summary z.vdb", "z.vdb: --summary is the same file as --output (z.vdb)"},
+      {"-i in.h5 -o s.vdb --summary s.csv", "s.csv: --summary is the same file as the default --table (s.csv)"},
+      {"-i in.h5 -o t.vdb --table t.pores.h5",
+       "t.pores.h5: the default --summary is the same file as --table (t.pores.h5); name that file with --summary"},
+      {"-i in.h5 -o u.vdb --table in.h5.xmf", "--table is the same file as the --input's XDMF file"},
+      {"-i in.h5 -o w.vdb --summary /nonexistent/w.h5", "/nonexistent/w.h5: output directory '/nonexistent' does not exist"},
+      {"-i in.h5 -o missing/w.vdb", "missing/w.vdb: output directory 'missing' does not exist"}};
+  for (const auto& [args, message] : cases) {
+    int rc = -1;
+    const std::string out = pores_in(dir, args, &rc);
+    EXPECT_EQ(rc, 2) << args << "\n" << out;
+    EXPECT_NE(out.find(message), std::string::npos) << args << "\n" << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << args << ": one line\n" << out;
+    EXPECT_EQ(listing(dir), std::vector<std::string>{"in.h5"}) << args << ": nothing written";
+    EXPECT_EQ(file_bytes(dir / "in.h5"), before) << args << ": the input changed";
+  }
+}
+
+// `-i in.h5 -o in.vdb`, the natural call, runs: the summary's default name is in.pores.h5. The
+// same command in another folder writes byte-identical files (the .vdb names its source as given).
+TEST_F(PoresStage, DefaultNamesBesideTheInputDoNotClashAndDoNotDependOnTheFolder) {
+  std::vector<std::filesystem::path> dirs;
+  for (const char* name : {"natural-a", "natural-b"}) {
+    const auto dir = folder_with_input(name, input);
+    int rc = -1;
+    const std::string out = pores_in(dir, "-i ./in.h5 -o in.vdb", &rc);
+    ASSERT_EQ(rc, 0) << out;
+    EXPECT_EQ(listing(dir), (std::vector<std::string>{"in.csv", "in.h5", "in.pores.h5", "in.pores.h5.xmf", "in.vdb"}));
+    io::CheckpointReader summary(dir / "in.pores.h5", {io::Stage::pores});
+    EXPECT_EQ(summary.file().attr_string("/", "vdb_file"), "in.vdb");
+    dirs.push_back(dir);
+  }
+  EXPECT_EQ(file_bytes(dirs[0] / "in.vdb"), file_bytes(dirs[1] / "in.vdb"));
+  EXPECT_EQ(file_bytes(dirs[0] / "in.csv"), file_bytes(dirs[1] / "in.csv"));
+  // A summary in another folder names the .vdb relative to itself.
+  std::filesystem::create_directories(dirs[0] / "sum");
+  int rc = -1;
+  const std::string out = pores_in(dirs[0], "-i in.h5 -o in.vdb --summary sum/s.h5", &rc);
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_EQ(io::CheckpointReader(dirs[0] / "sum/s.h5").file().attr_string("/", "vdb_file"), "../in.vdb");
+}
+
+// Values that would give nonsense or undefined behaviour: exit 2, naming the option at fault.
+TEST_F(PoresStage, AbsurdValuesAreRefused) {
+  const auto dir = folder_with_input("absurd", input);
+  const std::pair<const char*, const char*> cases[] = {
+      {"--voxel-size inf", "--voxel-size: expected a finite number >= 0, got 'inf'"},
+      {"--voxel-size nan", "--voxel-size: expected a finite number >= 0, got 'nan'"},
+      {"--voxel-size 1e300", "--voxel-size 1e+300 m: larger than the particle spacing dp = 0.001 m"},
+      {"--voxel-size 0.0011", "--voxel-size 0.0011 m: larger than the particle spacing dp = 0.001 m"},
+      {"--closing-radius inf", "--closing-radius: expected a finite number >= 0, got 'inf'"},
+      {"--closing-radius 1", "choose a smaller closing radius"},
+      {"--closing-radius 1e300", "--closing-radius: its margin of"},
+      {"--min-pore-volume inf", "--min-pore-volume: expected a finite number >= 0"},
+      {"--void-threshold 0", "--void-threshold: expected a number strictly between 0 and 1, got '0'"},
+      {"--void-threshold 1", "--void-threshold: expected a number strictly between 0 and 1, got '1'"}};
+  for (const auto& [args, message] : cases) {
+    int rc = -1;
+    const std::string out = pores_in(dir, std::string("-i in.h5 -o a.vdb ") + args, &rc);
+    EXPECT_EQ(rc, 2) << args << "\n" << out;
+    EXPECT_NE(out.find(message), std::string::npos) << args << "\n" << out;
+    EXPECT_EQ(listing(dir), std::vector<std::string>{"in.h5"}) << args << ": nothing written";
+  }
+  // The bound is the spacing itself: voxel = dp is accepted.
+  int rc = -1;
+  const std::string out = pores_in(dir, "-i in.h5 -o a.vdb --voxel-size 0.001", &rc);
+  EXPECT_EQ(rc, 0) << out;
+  const std::string help = run_command(std::string(SOLIDUS_PORES_EXE) + " --help", &rc);
+  EXPECT_NE(help.find("--void-threshold FLOAT:strictly between 0 and 1=0.5"), std::string::npos) << help;
+  EXPECT_NE(help.find("at most the particle spacing dp"), std::string::npos) << help;
+}
+
+// A 2D run (particles in the x-y plane, masses per metre of depth) has no porosity volume.
+TEST(PoresInput, TwoDimensionalCheckpointsAreRefused) {
+  const auto write = [](const std::filesystem::path& file, int dimension, double z_extent) {
+    particles::ParticleSet p;
+    for (int i = 0; i < 10; ++i)
+      for (int j = 0; j < 10; ++j)
+        for (int k = 0; k < (z_extent > 0 ? 10 : 1); ++k)
+          p.push_back(i * dp, j * dp, k * dp, 7000 * dp * dp * (z_extent > 0 ? dp : 1.0), 7000, 1.3 * dp);
+    io::Header h;
+    h.stage = io::Stage::sph;
+    h.tool = "synthetic";
+    h.dimension = dimension;
+    io::CheckpointWriter w(file, h);
+    io::Snapshot snap;
+    snap.particles["fluid"] = p;
+    w.write_snapshot(snap);
+    w.commit();
+  };
+  const auto message = [](const std::filesystem::path& file) {
+    PoresOptions o;
+    o.input = file;
+    o.output = scratch("flat.vdb");
+    try {
+      run_pores(o, {});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no InputError");
+  };
+  write(scratch("dim2.h5"), 2, 1.0);
+  EXPECT_NE(message(scratch("dim2.h5")).find("dim2.h5: a 2D checkpoint (root attribute dimension); porosity needs a 3D checkpoint"),
+            std::string::npos)
+      << message(scratch("dim2.h5"));
+  // Written as 3D but flat (as files from before the attribute are): every z = 0.
+  write(scratch("flat.h5"), 3, 0.0);
+  EXPECT_NE(message(scratch("flat.h5")).find("all 100 particles lie in the plane z = 0 (a 2D run?); porosity needs a 3D checkpoint"),
+            std::string::npos)
+      << message(scratch("flat.h5"));
+  EXPECT_FALSE(std::filesystem::exists(scratch("flat.vdb")));
 }
 
 }  // namespace

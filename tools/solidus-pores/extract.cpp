@@ -1,5 +1,8 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -113,8 +116,12 @@ PorosityResult extract_porosity(const particles::ParticleSet& particles, const m
                                 const ExtractOptions& options, const ParticleScalars* extra) {
   if (!(options.void_threshold > 0.0 && options.void_threshold < 1.0))
     throw InputError("--void-threshold: expected a volume fraction strictly between 0 and 1");
-  if (options.voxel_size < 0.0 || options.closing_radius < 0.0 || options.min_pore_volume < 0.0)
-    throw InputError("--voxel-size, --closing-radius, --min-pore-volume: expected values >= 0");
+  const std::pair<double, const char*> lengths[] = {{options.voxel_size, "--voxel-size"},
+                                                     {options.closing_radius, "--closing-radius"},
+                                                     {options.min_pore_volume, "--min-pore-volume"}};
+  for (const auto& [v, name] : lengths)
+    if (!(std::isfinite(v) && v >= 0.0))
+      throw InputError(std::string(name) + ": expected a finite value >= 0, got " + std::to_string(v));
   for (std::size_t j = 0; j < particles.size(); ++j)
     if (!(particles.mass[j] > 0.0 && particles.density[j] > 0.0 && particles.smoothing_length[j] > 0.0))
       throw InputError("particles: mass, density and smoothing_length must be positive (particle " +
@@ -123,6 +130,17 @@ PorosityResult extract_porosity(const particles::ParticleSet& particles, const m
   PorosityResult r;
   r.particle_spacing = particle_spacing(particles);
   const double vs = options.voxel_size > 0.0 ? options.voxel_size : 0.5 * r.particle_spacing;
+  // A voxel coarser than the particle spacing samples the kernel sums too sparsely for the
+  // method: a void of a few missing particles (about dp across) then falls between voxel centres
+  // and vanishes, and the surface is a staircase of large steps. (The 1e-9 allows a voxel size
+  // typed as dp itself, which the median of (m/rho)^(1/3) may miss by an ulp.)
+  if (vs > r.particle_spacing * (1.0 + 1e-9)) {
+    char msg[256];
+    std::snprintf(msg, sizeof msg,
+                  "--voxel-size %.6g m: larger than the particle spacing dp = %.6g m (median (m/rho)^(1/3)); "
+                  "expected at most dp (default dp/2)", vs, r.particle_spacing);
+    throw InputError(msg);
+  }
   r.closing_radius = options.closing_radius > 0.0 ? options.closing_radius : 2.0 * r.particle_spacing;
   r.void_threshold = options.void_threshold;
   r.min_pore_volume = options.min_pore_volume;
@@ -130,7 +148,7 @@ PorosityResult extract_porosity(const particles::ParticleSet& particles, const m
 
   VoxelizeOptions vo;
   vo.voxel_size = vs;
-  vo.margin = static_cast<std::int64_t>(std::ceil(radius_voxels)) + 2;
+  vo.margin = std::ceil(radius_voxels) + 2.0;  // double: box_around refuses a margin out of range
   r.fields = voxelize(particles, solid_fraction, vo, extra);
   const VoxelBox& box = r.fields.box;
   const std::size_t n = box.count();
@@ -159,8 +177,11 @@ PorosityResult extract_porosity(const particles::ParticleSet& particles, const m
     if (r.envelope[c]) ++envelope_voxels;
     if (r.particle_region[c]) void_sum += std::clamp(1.0 - double(r.fields.volume_fraction[c]), 0.0, 1.0);
   }
-  if (mesh == nullptr) r.envelope_volume = double(envelope_voxels) * box.voxel_volume();
-  r.mean_void_fraction = r.envelope_volume > 0.0 ? void_sum * box.voxel_volume() / r.envelope_volume : 0.0;
+  r.envelope_voxel_volume = double(envelope_voxels) * box.voxel_volume();
+  // Over the envelope's voxels; with a mesh, the mesh beyond the particle region is void-free
+  // FE solid, so the mesh's own volume is the denominator.
+  const double void_denominator = mesh != nullptr ? r.envelope_volume : r.envelope_voxel_volume;
+  r.mean_void_fraction = void_denominator > 0.0 ? void_sum * box.voxel_volume() / void_denominator : 0.0;
 
   // The particle region's core: farther than one kernel support from its outside.
   double hmax = 0.0;
@@ -216,6 +237,16 @@ PorosityResult extract_porosity(const particles::ParticleSet& particles, const m
     r.pore_volume += sorted.back().volume;
   }
   r.pores = std::move(sorted);
+  if (mesh == nullptr) {
+    // Without a mesh the specimen is the particles' own volume plus the pores': sum of m/rho
+    // (the volumes the kernel sums spread, so the same measure as the pores' integrated void
+    // fraction) plus the pore volume. Counting the closed cloud's voxels instead made the
+    // denominator depend on where the grid falls on the free surface (a 5 % swing for one ulp
+    // of voxel size on a 30^3 lattice) and put the phi = 1/2 surface of a convex body inside it.
+    double particle_volume = 0.0;
+    for (std::size_t j = 0; j < particles.size(); ++j) particle_volume += particles.mass[j] / particles.density[j];
+    r.envelope_volume = particle_volume + r.pore_volume;
+  }
   r.total_porosity_percent = r.envelope_volume > 0.0 ? 100.0 * r.pore_volume / r.envelope_volume : 0.0;
   return r;
 }

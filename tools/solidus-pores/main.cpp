@@ -1,5 +1,5 @@
 // solidus-pores: porosity of a particle snapshot as OpenVDB grids and a table of pores.
-//   solidus-pores --input sph.h5 --output pores.vdb          (writes pores.vdb, pores.csv, pores.h5)
+//   solidus-pores --input sph.h5 --output pores.vdb          (writes pores.vdb, pores.csv, pores.pores.h5)
 // See docs/porosity.md.
 #include <iostream>
 

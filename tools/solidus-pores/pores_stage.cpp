@@ -5,7 +5,10 @@
 #include <limits>
 #include <optional>
 #include <cstdio>
+#include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -18,12 +21,29 @@
 
 namespace solidus::pores {
 
+namespace {
+// A fraction strictly between 0 and 1: at 0 nothing is void, at 1 everything is.
+CLI::Validator open_unit_interval() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        try {
+          std::size_t used = 0;
+          const double v = std::stod(s, &used);
+          if (used == s.size() && v > 0.0 && v < 1.0) return {};
+        } catch (const std::exception&) {
+        }
+        return "expected a number strictly between 0 and 1, got '" + s + "'";
+      },
+      "strictly between 0 and 1");
+}
+}  // namespace
+
 void add_pores_options(CLI::App& app, PoresOptions& o) {
   app.add_option("--input,-i", o.input, "checkpoint of the seed or SPH stage (HDF5)")->required();
   app.add_option("--output,-o", o.output, "the OpenVDB file to write (.vdb)")->required();
   app.add_option("--table", o.table, "pores table, CSV (default: the output with extension .csv)");
   app.add_option("--summary", o.summary,
-                 "HDF5 summary, a pores-stage checkpoint (default: the output with extension .h5)");
+                 "HDF5 summary, a pores-stage checkpoint (default: the output with extension .pores.h5)");
   app.add_option("--species", o.species, "particle species to read (default: the first of the step)");
   app.add_option("--step", o.step, "snapshot step number; negative: the last [1]")->capture_default_str();
   app.add_option("--material", o.material,
@@ -38,11 +58,12 @@ void add_pores_options(CLI::App& app, PoresOptions& o) {
                "also the niyama grid (G/sqrt(Tdot) as each particle crossed the solidus, from every "
                "snapshot up to --step) and the pores' closure times; needs --material (default: off)");
   app.add_option("--voxel-size", o.extract.voxel_size,
-                 "voxel edge length [m]; 0: half the particle spacing dp = median (m/rho)^(1/3)")
+                 "voxel edge length [m], at most the particle spacing dp = median (m/rho)^(1/3); "
+                 "0: dp/2")
       ->check(cli::non_negative())->capture_default_str();
   app.add_option("--void-threshold", o.extract.void_threshold,
                  "a voxel is void where the kernel-summed particle volume fraction is below this [1]")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(open_unit_interval())->capture_default_str();
   app.add_option("--closing-radius", o.extract.closing_radius,
                  "radius of the morphological closing of the particle cloud [m]; 0: 2 dp")
       ->check(cli::non_negative())->capture_default_str();
@@ -123,6 +144,7 @@ io::Series totals_series(const PorosityResult& r, std::size_t particles) {
   s.add_column("pore_count", "1");
   s.add_column("pore_volume", "m^3");
   s.add_column("envelope_volume", "m^3");
+  s.add_column("envelope_voxel_volume", "m^3");
   s.add_column("mean_void_fraction", "1");
   s.add_column("core_void_fraction", "1");
   s.add_column("open_voids_rejected", "1");
@@ -130,16 +152,72 @@ io::Series totals_series(const PorosityResult& r, std::size_t particles) {
   s.add_column("voxel_size", "m");
   s.add_column("particle_spacing", "m");
   s.add_column("particles", "1");
-  s.add_row({r.total_porosity_percent, double(r.pores.size()), r.pore_volume, r.envelope_volume,
+  s.add_row({r.total_porosity_percent, double(r.pores.size()), r.pore_volume, r.envelope_volume, r.envelope_voxel_volume,
              r.mean_void_fraction, r.core_void_fraction, double(r.rejected_open_voids), double(r.rejected_small_voids),
              r.fields.box.voxel_size, r.particle_spacing, double(particles)});
   return s;
 }
 
-std::filesystem::path beside(const std::filesystem::path& output, const char* ext) {
-  std::filesystem::path p = output;
+namespace fs = std::filesystem;
+
+fs::path beside(const fs::path& output, const char* ext) {
+  fs::path p = output;
   p.replace_extension(ext);
   return p;
+}
+
+// refuse_same_file, and for a name the stage chose itself (no option given) a message that says
+// so and how to choose another.
+void refuse_clash(const fs::path& output, const std::string& option, bool defaulted,
+                  const std::vector<std::pair<fs::path, std::string>>& others) {
+  try {
+    refuse_same_file(output, defaulted ? "the default " + option : option, others);
+  } catch (const InputError& e) {
+    if (!defaulted) throw;
+    throw InputError(std::string(e.what()) + "; name that file with " + option);
+  }
+}
+
+// Every output of the run against the files it reads and against each other, before any work:
+// a clash would destroy an input or leave one output overwriting another.
+void refuse_clashes(const PoresOptions& o, const PoresReport& r) {
+  const std::string table = o.table.empty() ? "the default --table" : "--table";
+  const std::string summary = o.summary.empty() ? "the default --summary" : "--summary";
+  const fs::path xdmf = r.summary.string() + ".xmf";  // CheckpointWriter writes it beside the summary
+  std::vector<std::pair<fs::path, std::string>> read = {
+      {o.input, "--input"}, {o.input.string() + ".xmf", "the --input's XDMF file"}, {o.material, "--material"}};
+  refuse_clash(r.vdb, "--output", false, read);
+  read.emplace_back(r.vdb, "--output");
+  refuse_clash(r.table, "--table", o.table.empty(), read);
+  read.emplace_back(r.table, table);
+  refuse_clash(r.summary, "--summary", o.summary.empty(), read);
+  read.emplace_back(r.summary, summary);
+  refuse_clash(xdmf, "the XDMF file beside " + summary, false, read);
+}
+
+// Porosity is a volume measure: a 2D run's particles are discs of a unit depth (dp = cube root of
+// m/rho is then meaningless) and the 3D kernel would sum them wrongly.
+void refuse_2d(const io::CheckpointReader& reader, const particles::ParticleSet& p) {
+  if (reader.dimension() != 3)
+    throw InputError(reader.path().string() + ": a " + std::to_string(reader.dimension()) +
+                     "D checkpoint (root attribute dimension); porosity needs a 3D checkpoint");
+  // Files written before the attribute: a 2D run stores z = 0 for every particle.
+  if (p.size() < 2) return;
+  const std::vector<double>* axes[3] = {&p.x, &p.y, &p.z};
+  for (int d = 0; d < 3; ++d) {
+    const auto [lo, hi] = std::minmax_element(axes[d]->begin(), axes[d]->end());
+    if (*lo == *hi)
+      throw InputError(reader.path().string() + ": all " + std::to_string(p.size()) + " particles lie in the plane " +
+                       "xyz"[d] + " = " + fmt(*lo) + " (a 2D run?); porosity needs a 3D checkpoint");
+  }
+}
+
+// The text into an AtomicOutput's temporary file (renamed later, with the other outputs).
+void write_text(const AtomicOutput& out, const std::string& text) {
+  std::ofstream f(out.temporary(), std::ios::binary);
+  f << text;
+  f.close();
+  if (!f) throw RunError(out.target().string() + ": cannot write file (disk full or file-size limit?)");
 }
 
 }  // namespace
@@ -149,10 +227,11 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
     throw InputError("--output " + o.output.string() + ": expected a file name ending in .vdb");
   PoresReport report;
   report.vdb = o.output;
+  // The summary's default is <stem>.pores.h5, not <stem>.h5: `-i run.h5 -o run.vdb` is the
+  // natural call, and <stem>.h5 would be its input.
   report.table = o.table.empty() ? beside(o.output, ".csv") : o.table;
-  report.summary = o.summary.empty() ? beside(o.output, ".h5") : o.summary;
-  if (report.summary == o.input || report.table == o.input)
-    throw InputError("--summary/--table: would overwrite the input " + o.input.string());
+  report.summary = o.summary.empty() ? beside(o.output, ".pores.h5") : o.summary;
+  refuse_clashes(o, report);
 
   io::CheckpointReader reader(o.input, {io::Stage::seed, io::Stage::sph});
   reader.require_complete();
@@ -168,6 +247,7 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
     throw InputError("--species " + report.species + ": not in step " + std::to_string(report.step) +
                      " of " + o.input.string());
   const particles::ParticleSet all = reader.read_particles(report.step, report.species);
+  refuse_2d(reader, all);
 
   // Solid fraction: the SPH stage's own, else from the material's solidus/liquidus.
   std::optional<materials::Material> material;
@@ -192,6 +272,17 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
   if (p.size() == 0)
     throw InputError(o.input.string() + ": species " + report.species + " has no specimen particles" +
                      " (boundary and FE-coupled particles excluded; see --include-boundary, --include-coupled)");
+
+  // Every output is opened before the computation, so a missing or unwritable directory is
+  // refused at once; each is written to its temporary file and all are renamed at the end.
+  AtomicOutput vdb_out(report.vdb);
+  AtomicOutput table_out(report.table);
+  io::Header header;
+  header.stage = io::Stage::pores;
+  header.tool = context.tool.empty() ? "solidus-pores" : context.tool;
+  header.config = context.config;
+  header.inputs = {o.input};
+  io::CheckpointWriter writer(report.summary, header);
 
   std::optional<mesh::TetMesh> mesh;
   if (reader.has_mesh()) mesh = reader.read_mesh();
@@ -232,7 +323,10 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
   const PorosityResult& r = report.result;
 
   GridMetadata meta;
-  meta["source_checkpoint"] = std::filesystem::absolute(o.input).string();
+  // As given on the command line, like the checkpoints' provenance `path`: the same command in
+  // another directory then writes the same file (an absolute path would not), and
+  // source_sha256 identifies the content.
+  meta["source_checkpoint"] = o.input.string();
   meta["source_sha256"] = sha256_of_file(o.input);
   meta["source_step"] = std::to_string(report.step);
   meta["source_time [s]"] = fmt(report.time, 17);
@@ -246,23 +340,20 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
   meta["kernel"] = "Wendland C2 (3D), support 2h";
   meta["total_porosity [%]"] = fmt(r.total_porosity_percent, 17);
   meta["pore_count"] = std::to_string(r.pores.size());
-  meta["tool"] = context.tool.empty() ? "solidus-pores" : context.tool;
+  meta["tool"] = header.tool;
   meta["tool_version"] = version();
   meta["source_revision"] = source_revision();
-  write_vdb(report.vdb, r, meta);
-  write_text_atomically(report.table, pores_csv(r));
+  write_vdb(vdb_out.temporary(), r, meta);
+  write_text(table_out, pores_csv(r));
 
-  io::Header header;
-  header.stage = io::Stage::pores;
-  header.tool = meta["tool"];
-  header.config = context.config;
-  header.inputs = {o.input};
-  io::CheckpointWriter writer(report.summary, header);
   writer.write_series("pores", pores_series(r));
   writer.write_series("porosity", totals_series(r, p.size()));
   auto& f = writer.file();
   f.set_attr("/", "total_porosity_percent", r.total_porosity_percent);
-  f.set_attr("/", "vdb_file", report.vdb.filename().string());
+  // Relative to the summary's directory (the bare file name when they sit together, as by default).
+  f.set_attr("/", "vdb_file",
+             fs::absolute(report.vdb).lexically_normal().lexically_relative(
+                 fs::absolute(report.summary).lexically_normal().parent_path()).string());
   f.set_attr("/", "source_step", report.step);
   f.set_attr("/", "envelope", to_string(r.envelope_source));
   if (o.niyama) {
@@ -270,7 +361,11 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
     f.set_attr("/", "niyama_min", niyama_min);
     f.set_attr("/", "solidus_crossings", std::int64_t(crossed));
   }
+  // The summary first (it also writes its XDMF file): if it fails, the .vdb and the table are
+  // still temporaries and go with it; the two renames after it hardly can.
   writer.commit();
+  vdb_out.commit();
+  table_out.commit();
 
   std::ostringstream t;
   const double mm = 1e3;

@@ -15,7 +15,7 @@ struct PoresOptions {
   std::filesystem::path input;    // Stage::seed or Stage::sph checkpoint
   std::filesystem::path output;   // the .vdb file
   std::filesystem::path table;    // CSV; empty: the output with extension .csv
-  std::filesystem::path summary;  // HDF5; empty: the output with extension .h5
+  std::filesystem::path summary;  // HDF5; empty: the output with extension .pores.h5
   std::string species;            // empty: the first species of the step
   std::int64_t step = -1;         // < 0: the last step
   std::filesystem::path material; // optional: solid fraction from its solidus/liquidus

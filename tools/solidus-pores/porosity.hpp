@@ -54,11 +54,14 @@ struct PorosityResult {
   double closing_radius = 0.0;    // m (as used)
   double void_threshold = 0.5;
   double min_pore_volume = 0.0;   // m^3
-  double envelope_volume = 0.0;   // m^3: the mesh's volume (sum of its tets), else the particle region's
+  // m^3: the mesh's volume (sum of its tets); without a mesh the particles' volume sum m/rho
+  // plus the pore volume (independent of the voxel grid's placement).
+  double envelope_volume = 0.0;
+  double envelope_voxel_volume = 0.0;  // m^3: the envelope's voxels in the box (grid dependent)
   double pore_volume = 0.0;       // m^3, sum over the pores
   double total_porosity_percent = 0.0;  // 100 * pore_volume / envelope_volume
   // Mean of the void fraction over the envelope: 1 - phi (clamped to [0,1]) in the particle
-  // region, 0 in the rest of the mesh.
+  // region, 0 in the rest of the mesh (over the envelope's voxels, or the mesh's volume).
   double mean_void_fraction = 0.0;
   // Mean of 1 - phi over the particle region's core, farther than one kernel support (2 h_max)
   // from its outside: without the kernel's truncation at the free surface, which the

@@ -13,7 +13,6 @@
 #include <iomanip>
 #include <sstream>
 
-#include "core/atomic_output.hpp"
 #include "core/error.hpp"
 #include "porosity.hpp"
 
@@ -131,7 +130,7 @@ std::vector<std::vector<std::size_t>> connected_components(const VoxelBox& box, 
   return components;
 }
 
-void write_vdb(const std::filesystem::path& target, const PorosityResult& result,
+void write_vdb(const std::filesystem::path& path, const PorosityResult& result,
                const GridMetadata& metadata) {
   ensure_initialized();
   const KernelFields& f = result.fields;
@@ -223,14 +222,12 @@ void write_vdb(const std::filesystem::path& target, const PorosityResult& result
   openvdb::MetaMap file_meta;
   for (const auto& [key, value] : metadata) file_meta.insertMeta(key, openvdb::StringMetadata(value));
 
-  AtomicOutput out(target);
   {
-    openvdb::io::File file(out.temporary().string());
+    openvdb::io::File file(path.string());
     file.write(grids, file_meta);
     file.close();
   }
-  make_uuid_deterministic(out.temporary());
-  out.commit();
+  make_uuid_deterministic(path);
 }
 
 }  // namespace solidus::pores

@@ -26,12 +26,15 @@ std::vector<std::vector<std::size_t>> connected_components(const VoxelBox& box, 
 // Metadata every grid carries (string values), plus per-grid "unit".
 using GridMetadata = std::map<std::string, std::string>;
 
-// Writes the grids of `result` to one .vdb file, atomically (temporary file, rename):
-//   porosity        fog volume, 1 - phi clamped to [0,1], active inside the envelope
+// Writes the grids of `result` to the .vdb file `path` as it is: the caller passes a temporary
+// (AtomicOutput) and renames it once every output of the run is complete.
+// Grids are active only in the working box (the particles' kernel supports plus the closing's
+// margin), so a mesh that reaches beyond the particles has no voxels there:
+//   porosity        fog volume, 1 - phi clamped to [0,1], active in the envelope's voxels
 //   pores           level set (narrow band, 3 voxels each side), negative inside the pores
 //   temperature     K, density kg/m^3, solid_fraction [1] (if available): kernel-interpolated,
 //                   active where a kernel reaches inside the envelope
-void write_vdb(const std::filesystem::path& target, const PorosityResult& result,
+void write_vdb(const std::filesystem::path& path, const PorosityResult& result,
                const GridMetadata& metadata);
 
 }  // namespace solidus::pores

@@ -46,21 +46,48 @@ VoxelBox box_around(const particles::ParticleSet& p, const VoxelizeOptions& opti
       hi[d] = std::max(hi[d], q[d]);
     }
   }
+  // Every bound in double first: a voxel size or margin far out of range must be refused by the
+  // size check below, not overflow the integer cast (undefined behaviour).
+  double first[3], last[3], total = 1.0, bare = 1.0;
+  for (int d = 0; d < 3; ++d) {
+    const double a = std::floor((lo[d] - r) / options.voxel_size), b = std::ceil((hi[d] + r) / options.voxel_size);
+    first[d] = a - options.margin;
+    last[d] = b + options.margin;
+    total *= last[d] - first[d] + 1.0;
+    bare *= b - a + 1.0;
+  }
+  const auto gib = [](double voxels) { return voxels * peak_bytes_per_voxel / double(1ull << 30); };
+  if (!(bare <= options.max_voxels)) {
+    std::ostringstream msg;
+    msg.precision(4);
+    msg << "--voxel-size " << options.voxel_size << " m: the particles' box (their kernel supports) needs "
+        << bare << " voxels, above the limit of " << options.max_voxels << " (about " << gib(options.max_voxels)
+        << " GiB); choose a larger voxel size";
+    throw InputError(msg.str());
+  }
+  if (!(total <= options.max_voxels)) {
+    std::ostringstream msg;
+    msg.precision(4);
+    msg << "--closing-radius: its margin of " << options.margin << " voxels (" << options.margin * options.voxel_size
+        << " m) around the particles makes a box of "
+        << total << " voxels (--voxel-size " << options.voxel_size << " m), above the limit of "
+        << options.max_voxels << " (about " << gib(options.max_voxels)
+        << " GiB); choose a smaller closing radius";
+    throw InputError(msg.str());
+  }
+  // OpenVDB's voxel coordinates are 32-bit, and voxel (0,0,0) sits at the origin.
+  for (int d = 0; d < 3; ++d)
+    if (!(first[d] > -2147483648.0 && last[d] < 2147483647.0)) {
+      std::ostringstream msg;
+      msg << "--voxel-size " << options.voxel_size << " m: the particles lie up to "
+          << std::max(-first[d], last[d]) << " voxels from the origin, beyond OpenVDB's 32-bit voxel coordinates";
+      throw InputError(msg.str());
+    }
   VoxelBox box;
   box.voxel_size = options.voxel_size;
-  double total = 1.0;
   for (int d = 0; d < 3; ++d) {
-    const auto first = static_cast<std::int64_t>(std::floor((lo[d] - r) / options.voxel_size)) - options.margin;
-    const auto last = static_cast<std::int64_t>(std::ceil((hi[d] + r) / options.voxel_size)) + options.margin;
-    box.origin[d] = first;
-    box.dims[d] = last - first + 1;
-    total *= double(box.dims[d]);
-  }
-  if (total > double(options.max_voxels)) {
-    std::ostringstream msg;
-    msg << "--voxel-size " << options.voxel_size << " m: the particles' bounding box needs " << total
-        << " voxels (limit " << options.max_voxels << "); choose a larger voxel size";
-    throw InputError(msg.str());
+    box.origin[d] = static_cast<std::int64_t>(first[d]);
+    box.dims[d] = static_cast<std::int64_t>(last[d] - first[d]) + 1;
   }
   return box;
 }

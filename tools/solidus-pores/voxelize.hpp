@@ -32,11 +32,22 @@ struct KernelFields {
 
 using ParticleScalars = std::map<std::string, particles::ParticleSet::Extra>;
 
+// Largest working box, in voxels. Measured peak memory grows by about 40 bytes per voxel (the
+// dense float fields, the masks, the double distance arrays and the OpenVDB grids) and by about
+// 50 with --material and --niyama (two more fields and grids), on top of some 50-80 MB for the
+// particles and libraries. 1e8 voxels is then about 5 GB: a 24 GiB machine holds it with room
+// for what was not measured (many pores' segment masks, a mesh's level set). A fixed number,
+// not the machine's memory, so that a run is accepted or refused the same way everywhere.
+inline constexpr double peak_bytes_per_voxel = 50.0;
+inline constexpr double max_box_voxels = 1e8;
+
 struct VoxelizeOptions {
   double voxel_size = 0.0;   // m (> 0)
-  std::int64_t margin = 0;   // extra voxels around the particles' kernel supports
+  // Extra voxels around the particles' kernel supports (the closing's reach); a double so that
+  // an absurd closing radius is refused by the size check, not overflowed into an integer.
+  double margin = 0.0;
   // Largest box accepted, in voxels (a guard against a voxel size far too small).
-  std::size_t max_voxels = 600'000'000;
+  double max_voxels = max_box_voxels;
 };
 
 // The box that holds every particle's kernel support plus `margin` voxels on each side.
