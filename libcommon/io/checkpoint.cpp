@@ -79,6 +79,19 @@ void write_vector_record(h5::File& f, const std::string& path, const std::vector
 // Mass per unit of the run's measure: kg in 3D, kg per metre of depth in 2D.
 const char* mass_unit(int dimension) { return dimension == 2 ? "kg/m" : "kg"; }
 
+// A dataset in other units (mm, degC) would be read as SI and give a wrong result silently.
+void require_unit(const h5::File& f, const std::string& path, const std::string& unit) {
+  if (!f.exists(path)) return;  // the read that follows names the missing dataset
+  if (!f.has_attr(path, "unit")) throw InputError(f.where(path) + "no 'unit' attribute, expected '" + unit + "'");
+  const auto found = f.attr_string(path, "unit");
+  if (found != unit) throw InputError(f.where(path) + "unit is '" + found + "', expected '" + unit + "'");
+}
+
+// A stage never writes over its input checkpoint (a resume may write over the file it resumes).
+void refuse_overwriting_inputs(const fs::path& target, const Header& header) {
+  for (const auto& in : header.inputs) refuse_same_file(target, "the output", {{in, "its input"}});
+}
+
 void write_particles(h5::File& f, const std::string& base, const particles::ParticleSet& p, int dimension) {
   p.validate(f.where(base));
   const auto n = static_cast<std::int64_t>(p.size());
@@ -152,9 +165,7 @@ CheckpointWriter::CheckpointWriter(AtomicOutput output, std::unique_ptr<h5::File
 
 CheckpointWriter::CheckpointWriter(const fs::path& target, const Header& header)
     : output_(target), dimension_(header.dimension) {
-  for (const auto& in : header.inputs)
-    if (fs::exists(in) && fs::exists(target) && fs::equivalent(in, target))
-      throw InputError(target.string() + ": output would overwrite its own input");
+  refuse_overwriting_inputs(target, header);
   try {
     file_ = std::make_unique<h5::File>(h5::File::create(output_.temporary()));
   } catch (const RunError&) {  // named by the target: the temporary file's name means nothing to the user
@@ -171,6 +182,7 @@ std::unique_ptr<CheckpointWriter> CheckpointWriter::append(const fs::path& exist
     if (check.tool() != header.tool)
       throw InputError(existing.string() + ": written by " + check.tool() + ", cannot be continued by " + header.tool);
   }
+  refuse_overwriting_inputs(target, header);
   AtomicOutput out(target);
   fs::copy_file(existing, out.temporary(), fs::copy_options::overwrite_existing);
   auto file = std::make_unique<h5::File>(h5::File::open_rw(out.temporary()));
@@ -414,10 +426,7 @@ mesh::TetMesh CheckpointReader::read_mesh() const {
   mesh::TetMesh m;
   h5::Shape s;
   const auto xyz = file_.read_doubles("/mesh/nodes", {h5::any, 3}, &s);
-  if (!file_.has_attr("/mesh/nodes", "unit") || file_.attr_string("/mesh/nodes", "unit") != "m")
-    throw InputError(file_.where("/mesh/nodes") + "unit is '" +
-                     (file_.has_attr("/mesh/nodes", "unit") ? file_.attr_string("/mesh/nodes", "unit") : std::string("none")) +
-                     "', expected 'm'");
+  require_unit(file_, "/mesh/nodes", "m");
   m.nodes.resize(static_cast<std::size_t>(s[0]));
   for (std::size_t i = 0; i < m.nodes.size(); ++i) m.nodes[i] = {xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
   const auto tets = file_.read_int32("/mesh/tetrahedra", {h5::any, 4}, &s);
@@ -519,14 +528,7 @@ Snapshot CheckpointReader::read_snapshot(std::int64_t step) const {
 particles::ParticleSet CheckpointReader::read_particles(std::int64_t step, const std::string& species) const {
   const std::string base = step_path(resolve_step(step)) + "/particles/" + species;
   if (!file_.exists(base)) throw InputError(file_.where(base) + "missing particle species '" + species + "'");
-  // A record in other units (mm, degC) would be read as SI and give a wrong result silently.
-  auto expect_unit = [&](const std::string& path, const std::string& unit) {
-    if (!file_.exists(path)) return;  // read_doubles names the missing dataset
-    if (!file_.has_attr(path, "unit"))
-      throw InputError(file_.where(path) + "no 'unit' attribute, expected '" + unit + "'");
-    const auto found = file_.attr_string(path, "unit");
-    if (found != unit) throw InputError(file_.where(path) + "unit is '" + found + "', expected '" + unit + "'");
-  };
+  auto expect_unit = [&](const std::string& path, const std::string& unit) { require_unit(file_, path, unit); };
   for (const char* c : {"x", "y", "z"}) {
     expect_unit(base + "/position/" + c, "m");
     expect_unit(base + "/velocity/" + c, "m/s");

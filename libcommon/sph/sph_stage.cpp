@@ -27,8 +27,8 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
   app.add_option("--output,-o", o.output, "Output SPH checkpoint (.h5); written atomically, XDMF beside it")
       ->required()->group(io);
   app.add_option("--input,-i", o.input,
-                 "Seed checkpoint (solidus-seed) whose particles to run instead of a scene; fe_coupled "
-                 "particles are held fixed as boundary particles")
+                 "Seed checkpoint (solidus-seed), or an SPH one's last snapshot, whose particles to run instead "
+                 "of a scene, in its dimension; fe_coupled particles are held fixed as boundary particles")
       ->check(CLI::ExistingFile)->group(io);
   app.add_option("--resume", o.resume,
                  "Continue the run stored in this SPH checkpoint from its last snapshot (the same options but for "
@@ -197,9 +197,10 @@ Box box_option(const std::string& text, int dim, const std::string& option) {
   return b;
 }
 
-ParticleArrays particles_from_seed(const fs::path& input, const std::string& species, double* h) {
+ParticleArrays particles_from_seed(const fs::path& input, const std::string& species, double* h, int* dim) {
   io::CheckpointReader r(input, {io::Stage::seed, io::Stage::sph});
   r.require_complete();
+  *dim = r.dimension();  // an SPH checkpoint's particles may be a 2D run's
   const auto set = r.read_particles(-1, species);
   ParticleArrays p;
   const std::size_t n = set.size();
@@ -280,7 +281,12 @@ SphSetup setup_from(const SphOptions& o) {
   if (!from_input && !(o.h_factor > 0.5))
     throw InputError("--h-factor: " + fmt_g(o.h_factor) + " leaves every particle without neighbours (the support 2h "
                      "must reach the nearest particle at dp): expected more than 0.5");
-  const int dim = from_input ? 3 : o.dimension;
+  double h = o.h_factor * o.dp;
+  int dim = o.dimension;
+  if (from_input) {
+    s.species = o.species.empty() ? "steel" : o.species;
+    s.particles = particles_from_seed(o.input, s.species, &h, &dim);
+  }
   st.terms.dim = dim;
   if (o.gravity.empty()) {
     st.gravity = {0, 0, 0};
@@ -288,10 +294,7 @@ SphSetup setup_from(const SphOptions& o) {
   } else {
     st.gravity = vector_option(o.gravity, dim, "--gravity");
   }
-  double h = o.h_factor * o.dp;
   if (from_input) {
-    s.species = o.species.empty() ? "steel" : o.species;
-    s.particles = particles_from_seed(o.input, s.species, &h);
     double rho_ref = o.rho_ref;
     if (rho_ref <= 0.0) {
       double sum = 0.0;
@@ -462,7 +465,6 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   // Every path is checked before the run: a clash found at the end would cost the run, or
   // (the timing CSV written over the checkpoint) the run and its input.
   check_output_path(o.output, "--output");
-  refuse_same_file(o.output, "--output", {{o.input, "--input"}});
   if (!o.timing.empty()) {
     check_output_path(o.timing, "--timing");
     refuse_same_file(o.timing, "--timing", {{o.output, "--output"}, {o.input, "--input"}, {o.resume, "--resume"}});

@@ -218,3 +218,27 @@ TEST(SphTool, FailedWriteLeavesTheResumedFileAsItWas) {
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     EXPECT_EQ(e.path().extension() == ".tmp", false) << e.path();
 }
+
+// A resume written over the run's own input is refused (the writer checks a resumed output
+// against the inputs as it checks a new one), and the input is left as it was.
+TEST(SphInputs, ResumeIsNotWrittenOverTheInput) {
+  solidus::test::TempDir dir;
+  SphOptions scene = sphtest::dam_break_2d(0.01, dir / "scene.h5");
+  scene.max_steps = 1;
+  run_sph(scene, sphtest::quiet_context());
+  SphOptions o;
+  o.input = dir / "scene.h5";
+  o.species = "fluid";
+  o.output = dir / "part.h5";
+  o.max_steps = 2;
+  o.snapshot_interval = 0.0;
+  run_sph(o, sphtest::quiet_context());
+  const auto before = std::filesystem::file_size(dir / "scene.h5");
+  o.resume = dir / "part.h5";
+  o.output = dir / "." / "scene.h5";
+  o.max_steps = 4;
+  EXPECT_THROW(run_sph(o, sphtest::quiet_context()), InputError);
+  io::CheckpointReader r(dir / "scene.h5", {io::Stage::sph});
+  EXPECT_EQ(r.resolve_step(-1), 1);
+  EXPECT_EQ(std::filesystem::file_size(dir / "scene.h5"), before);
+}
