@@ -484,6 +484,11 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   io::Series series;
   std::int64_t step = 0;
   double time = 0.0, next_snapshot_time = 0.0;
+  // A snapshot the first part of a resumed run wrote only because it ended there, off the
+  // snapshot schedule: an uninterrupted run does not have it. It goes when the next one is
+  // written, so that a finished run equals the uninterrupted one, and a run that stops before
+  // keeps it as its last good snapshot.
+  std::int64_t superseded_snapshot = -1;
   if (!o.resume.empty()) {
     io::CheckpointReader r(o.resume, {io::Stage::sph});
     if (!r.has_state("sph")) throw InputError(o.resume.string() + ": no /state/sph to resume from");
@@ -560,11 +565,9 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
       }
     }
     writer = io::CheckpointWriter::append(o.resume, o.output, header);
-    // A snapshot that the first part wrote only because it ended there, off the snapshot
-    // schedule, is not in an uninterrupted run: it goes, so that the two outputs are equal.
     if (auto it = st.integers.find("last_snapshot_scheduled"); it != st.integers.end() && !it->second.empty() &&
                                                                it->second[0] == 0)
-      writer->file().remove("/data/" + std::to_string(step));
+      superseded_snapshot = step;
   } else {
     writer = std::make_unique<io::CheckpointWriter>(o.output, header);
   }
@@ -580,6 +583,8 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   FlowSolver solver(std::move(setup.settings), std::move(setup.particles), step, time);
   const std::string species = setup.species;
   auto write_snapshot = [&](double dt, bool scheduled) {
+    if (superseded_snapshot >= 0) writer->file().remove("/data/" + std::to_string(superseded_snapshot));
+    superseded_snapshot = -1;
     io::Snapshot snap;
     snap.step = solver.step();
     snap.time = solver.time();
