@@ -179,14 +179,21 @@ void check_resumed_options(const std::string& stored, const std::string& current
                            const std::set<std::string>& may_change, const std::string& resume_file) {
   if (current.empty()) return;
   const auto before = config_map(stored), now = config_map(current);
+  // A stored configuration leaves out the options given no value (rerunnable_config), so a
+  // key it lacks was empty in that run. Files written before that kept them as `key=""`:
+  // there a missing key is an option that did not exist yet, and is not compared.
+  const bool lists_empty_options =
+      std::any_of(before.begin(), before.end(), [](const auto& kv) { return kv.second == "\"\"" || kv.second == "\"[]\""; });
   for (const auto& [key, value] : now) {
     if (may_change.count(key)) continue;
     const auto it = before.find(key);
-    if (it == before.end() || it->second == value) continue;
+    if (it == before.end() && lists_empty_options) continue;
+    const std::string old_value = it == before.end() ? std::string("(none)") : it->second;
+    if (old_value == value) continue;
     std::string allowed;
     for (const auto& k : may_change)
       if (k != "quiet" && k != "debug") allowed += (allowed.empty() ? "--" : ", --") + k;
-    throw InputError("--resume " + resume_file + ": the run was made with " + key + "=" + it->second + ", this one has " +
+    throw InputError("--resume " + resume_file + ": the run was made with " + key + "=" + old_value + ", this one has " +
                      key + "=" + value + "; a resumed run keeps its options (only " + allowed + " may change)");
   }
 }

@@ -1,6 +1,7 @@
 #include "fem/heating_stage.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <cstdio>
@@ -122,6 +123,21 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
                                {"output", "resume", "max-steps", "programme", "end-time", "dt-min",
                                 "newton-max-iterations", "newton-tolerance-K", "quiet", "debug"},
                                o.resume.string());
+    // "A longer programme": the run's own segments first, unchanged, then more. Another ramp
+    // would have driven the first part differently.
+    if (const auto before = cli::config_value(r.config(), "programme"), now = cli::config_value(ctx.config, "programme");
+        before && now) {
+      auto squeezed = [](std::string t) {
+        t.erase(std::remove_if(t.begin(), t.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)) || c == '"'; }),
+                t.end());
+        while (!t.empty() && t.back() == ';') t.pop_back();
+        return t;
+      };
+      const std::string a = squeezed(*before), b = squeezed(*now);
+      if (!(b == a || (b.rfind(a, 0) == 0 && b[a.size()] == ';')))
+        throw InputError("--programme: " + *now + " does not continue the programme of " + o.resume.string() + ", " +
+                         *before + " (a resumed run may only add segments after it)");
+    }
     sim.restore(r.read_state("heat"), r.read_series("probes"), r.read_series("energy"), r.read_series("control"),
                 o.resume.string());
     out = io::CheckpointWriter::append(o.resume, o.output, header);

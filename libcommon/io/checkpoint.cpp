@@ -88,8 +88,14 @@ void require_unit(const h5::File& f, const std::string& path, const std::string&
 }
 
 // A stage never writes over its input checkpoint (a resume may write over the file it resumes).
+// Nor does its XDMF file (written beside it) replace the input or the input's.
 void refuse_overwriting_inputs(const fs::path& target, const Header& header) {
-  for (const auto& in : header.inputs) refuse_same_file(target, "the output", {{in, "its input"}});
+  const fs::path xmf = target.string() + ".xmf";
+  for (const auto& in : header.inputs) {
+    const fs::path in_xmf = in.string() + ".xmf";
+    refuse_same_file(target, "the output", {{in, "its input"}, {in_xmf, "its input's XDMF file"}});
+    refuse_same_file(xmf, "the output's XDMF file", {{in, "its input"}, {in_xmf, "its input's XDMF file"}});
+  }
 }
 
 void write_particles(h5::File& f, const std::string& base, const particles::ParticleSet& p, int dimension) {

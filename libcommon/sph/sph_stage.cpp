@@ -467,7 +467,9 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   check_output_path(o.output, "--output");
   if (!o.timing.empty()) {
     check_output_path(o.timing, "--timing");
-    refuse_same_file(o.timing, "--timing", {{o.output, "--output"}, {o.input, "--input"}, {o.resume, "--resume"}});
+    refuse_same_file(o.timing, "--timing",
+                     {{o.output, "--output"}, {o.output.string() + ".xmf", "the output's XDMF file"},
+                      {o.input, "--input"}, {o.resume, "--resume"}});
   }
   SphSetup setup = setup_from(o);
   const std::size_t n = setup.particles.size();

@@ -74,9 +74,12 @@ TEST(ResumedOptions, OnlyThoseAllowedMayChange) {
   EXPECT_THROW(cli::check_resumed_options(before, "output=\"a.h5\"\ndp=0.01\nalpha=0.5\nend-time=1\n",
                                           {"output", "end-time"}, "a.h5"),
                InputError);
-  // A key only one side has (an option added since) is not compared; nor is anything when the
-  // stage runs as a library, without a configuration.
-  EXPECT_NO_THROW(cli::check_resumed_options(before, "dp=0.01\nnew-option=3\n", {}, "a.h5"));
+  // A key the stored configuration lacks was empty in that run: giving it now is a change.
+  EXPECT_THROW(cli::check_resumed_options(before, "dp=0.01\ngravity=\"0 -1\"\n", {}, "a.h5"), InputError);
+  // A file written before empty options were left out lists them (key=""): a key it lacks is
+  // an option added since, and is not compared; nor is anything when the stage runs as a
+  // library, without a configuration.
+  EXPECT_NO_THROW(cli::check_resumed_options(before + "input=\"\"\n", "dp=0.01\nnew-option=3\n", {}, "a.h5"));
   EXPECT_NO_THROW(cli::check_resumed_options(before, "", {}, "a.h5"));
   EXPECT_EQ(cli::config_value(before, "alpha").value_or("none"), "0.1");
   EXPECT_FALSE(cli::config_value(before, "beta"));

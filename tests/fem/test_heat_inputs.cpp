@@ -244,3 +244,25 @@ TEST(Material, RefusesRepeatedNamesNonFiniteValuesAndTemperaturesBelowZero) {
   EXPECT_NE(msg.find("not a text file"), std::string::npos) << msg;
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
+
+// --resume continues the run: a programme that does not begin with the run's own, or an
+// option the first run did not have (empty then, so absent from its stored configuration),
+// is refused; more segments after the run's programme are not.
+TEST(HeatTool, ResumeOnlyAddsToTheProgramme) {
+  test::TempDir dir;
+  std::string out;
+  const auto mesh = dir / "mesh.h5";
+  make_mesh(mesh);
+  ASSERT_EQ(test::run_command(heat(mesh, dir / "part.h5", "--max-steps 10"), &out), 0) << out;
+  const std::string resume = " --resume " + (dir / "part.h5").string();
+  auto with_programme = [&](const std::string& programme, const std::string& extra) {
+    return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + (dir / "x.h5").string() +
+           " --material " + SOLIDUS_C45_FILE + " --programme '" + programme + "' --snapshot-interval 1 " + extra;
+  };
+  EXPECT_EQ(test::run_command(with_programme("ramp 50 400; hold 2", resume), &out), 2) << out;
+  EXPECT_NE(out.find("does not continue the programme"), std::string::npos) << out;
+  EXPECT_EQ(test::run_command(heat(mesh, dir / "x.h5", "--convection-tags lateral" + resume), &out), 2) << out;
+  EXPECT_NE(out.find("the run was made with convection-tags=(none)"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
+  EXPECT_EQ(test::run_command(with_programme("ramp 50 300; hold 2; hold 1", "--max-steps 12" + resume), &out), 0) << out;
+}

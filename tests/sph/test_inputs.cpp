@@ -137,6 +137,8 @@ TEST(SphInputs, SceneThatWouldNotBeWhatWasAskedIsAnInputError) {
   refused([&](SphOptions& o) {
     o.timing = o.output;
   }, "--timing is the same file as --output");
+  refused([&](SphOptions& o) { o.timing = o.output.string() + ".xmf"; },
+          "--timing is the same file as the output's XDMF file");
   // Blocks that only touch are fine (the dam break's column stands against the tank's wall).
   SphOptions ok = sphtest::dam_break_2d(0.01, dir / "ok.h5");
   ok.fluid_blocks = {"0 0 0.1 0.2", "0.1 0 0.2 0.1"};
