@@ -17,11 +17,14 @@ include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 
 FIG  := $(TOP)/docs/figures
 RUNS ?= $(TOP)/runs
-PY   := /usr/bin/python3  # Debian's, with python3-h5py and python3-matplotlib
+# Debian's, with python3-h5py and python3-matplotlib (the comment on a line of its own: on the
+# assignment's line its leading spaces would end up in $(PY)).
+PY   := /usr/bin/python3
 DAM  := $(TOP)/cases/dam-break
-# What every dam-break script imports: the reference data, the front's and the column height's readers.
+# What every dam-break script imports: the reference data, the front's and the column height's
+# readers, and the checkpoint reader and atomic writer they share with the other cases.
 DAM_COMMON := $(DAM)/experiments.py $(DAM)/front_vs_resolution.py $(DAM)/column_height.py \
-              $(BIN)/solidus-sph/solidus-sph
+              $(TOP)/cases/checkpoint_input.py $(BIN)/solidus-sph/solidus-sph
 
 .PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
@@ -42,7 +45,9 @@ $(FIG)/dam_break_gate.csv: $(DAM)/gate_exploration.py $(DAM_COMMON) $(DAM)/dam-b
 	  --out $(RUNS)/dam-break --figures $(FIG)
 
 dam-break-pysph: $(FIG)/dam_break_pysph.png
-$(FIG)/dam_break_pysph.png: $(DAM)/cross_check.py $(DAM)/pysph_cross_check.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini
+# pysph_cross_check.py reads solidus-sph's particles with the benchmark's reader.
+$(FIG)/dam_break_pysph.png: $(DAM)/cross_check.py $(DAM)/pysph_cross_check.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini \
+                            $(TOP)/pipelines/benchmarks/pysph_dam_break.py
 	$(PY) $(DAM)/cross_check.py --tool $(BIN)/solidus-sph/solidus-sph \
 	  --out $(RUNS)/dam-break --figures $(FIG)
 
@@ -59,11 +64,11 @@ $(FIG)/dam_break_sensitivity.png: $(DAM)/sensitivity.py $(DAM_COMMON) $(DAM)/dam
 OPENFOAM_CELLS ?= 20 40 80
 dam-break-openfoam: $(FIG)/dam_break_openfoam.png
 $(FIG)/dam_break_openfoam.png: $(DAM)/openfoam_cross_check.py $(DAM)/experiments.py $(DAM)/front_vs_resolution.py \
-                               $(FIG)/dam_break_front.png
+                               $(DAM)/column_height.py $(TOP)/cases/checkpoint_input.py $(FIG)/dam_break_front.png
 	$(PY) $(DAM)/openfoam_cross_check.py --out $(RUNS)/openfoam --figures $(FIG) --cells $(OPENFOAM_CELLS)
 
 heating: $(FIG)/heating_gleeble_c45.png
-$(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 $(TOP)/cases/gleeble-c45/plot.py
+$(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 $(TOP)/cases/gleeble-c45/plot.py $(TOP)/cases/checkpoint_input.py
 	$(PY) $(TOP)/cases/gleeble-c45/plot.py $< $@
 
 # The Gleeble pipeline decides whether heat.h5 is out of date (its mesh, parameters, material,

@@ -11,10 +11,15 @@ tau = t sqrt(g/a) < 2 and for tau = 2-3.44, read in each band of x (in units of 
 wall). cross_check.py and pysph_cross_check.py read H with column_top (band 2-4 dp).
 """
 import argparse
+import os
+import sys
 
 import numpy as np
 
 from experiments import A, G, MM_HEIGHT
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import fail, open_checkpoint, species, values  # noqa: E402
 
 
 def column_top(x, y, dp, band=(2.0, 4.0)):
@@ -45,24 +50,34 @@ def height_errors(t, top, dp):
 def fluid_snapshots(path, *records):
     """(time [s], x, y [m], then each of `records` such as "velocity/y", of the fluid particles)
     of each snapshot of a solidus-sph checkpoint."""
-    import h5py
-    with h5py.File(path, "r") as f:
+    # A wrong file (missing, not HDF5, another stage's checkpoint, a species other than the
+    # scene's "fluid", positions not in m) is one line naming it, not a traceback.
+    units = {"velocity/y": "m/s", "velocity/x": "m/s"}
+    with open_checkpoint(path, "sph") as f:
         for s in sorted(f["data"].keys(), key=int):
             g = f["data"][s]
-            sp = g["particles/fluid"]
-            fluid = sp["kind"][:] == 0
-            yield (g.attrs["time"], sp["position/x"][:][fluid], sp["position/y"][:][fluid],
-                   *(sp[r][:][fluid] for r in records))
+            sp = species(g, "fluid", path)
+            fluid = values(sp, "kind", None, path) == 0
+            yield (g.attrs["time"], values(sp, "position/x", "m", path)[fluid],
+                   values(sp, "position/y", "m", path)[fluid],
+                   *(values(sp, r, units.get(r), path)[fluid] for r in records))
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("checkpoint", help="a solidus-sph checkpoint of cases/dam-break/dam-break-2d.ini")
-    ap.add_argument("--dp", type=float, default=A / 40, help="its particle spacing, m [default a/40 = 0.0025]")
+    ap.add_argument("--dp", type=float, default=A / 40, help="its particle spacing [m] [default a/40 = 0.0025]")
     ap.add_argument("--bands", nargs="+", default=["0:2", "2:4", "4:6", "8:10"],
                     help="bands of x where the height is read, FROM:TO in dp from the wall [default 0:2 2:4 4:6 8:10]")
     args = ap.parse_args()
-    bands = [tuple(float(v) for v in b.split(":")) for b in args.bands]
+    if not args.dp > 0:
+        fail(f"--dp {args.dp:g}: expected a particle spacing > 0 in m")
+    try:
+        bands = [tuple(float(v) for v in b.split(":")) for b in args.bands]
+        if any(len(b) != 2 or not b[0] < b[1] for b in bands):
+            raise ValueError
+    except ValueError:
+        fail(f"--bands {' '.join(args.bands)}: expected FROM:TO pairs in dp, FROM < TO")
     t, tops = [], {b: [] for b in bands}
     for time, x, y in fluid_snapshots(args.checkpoint):
         t.append(time)

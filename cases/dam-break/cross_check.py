@@ -22,6 +22,8 @@ import csv, os, subprocess, sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import atomic, fail, run_tool  # noqa: E402
 try:
     import h5py  # noqa: F401 (column_height.fluid_snapshots reads the checkpoints with it)
     import pysph  # noqa: F401 (pysph_cross_check.py, run below, needs it)
@@ -31,7 +33,7 @@ except ImportError as e:
 
 from column_height import column_top, fluid_snapshots, height_errors  # noqa: E402
 from experiments import A, G, MM, MM_HEIGHT  # noqa: E402
-from front_vs_resolution import errors as front_errors, study_arguments  # noqa: E402
+from front_vs_resolution import errors as front_errors, positive_int, study_arguments, threads  # noqa: E402
 
 END_TIME = 0.35  # s
 
@@ -46,7 +48,10 @@ def solidus_series(path, dp):
 
 
 def pysph_series(path):
-    d = np.loadtxt(path, delimiter=",", skiprows=1)
+    try:
+        d = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, ValueError) as e:
+        fail(f"{path}: not pysph_cross_check.py's CSV (t_s, front_m, height_m) ({e})")
     return d[:, 0], d[:, 1], d[:, 2]
 
 
@@ -58,8 +63,10 @@ def errors(t, front, top, dp):
 
 def main():
     ap = study_arguments(__doc__)
-    ap.add_argument("--cells", type=int, nargs="+", default=[40, 80], help="resolutions, a/dp [default 40 80]")
-    ap.add_argument("--threads", type=int, default=2, help="threads of each run, both codes [default 2]")
+    ap.add_argument("--cells", type=positive_int, nargs="+", default=[40, 80],
+                    help="resolutions, cells per a = 0.1 m, i.e. dp = a/cells [1] [default 40 80]")
+    ap.add_argument("--threads", type=threads, default=2,
+                    help="OpenMP threads of each run, both codes [1] [default 2; 0: OpenMP's default]")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     os.makedirs(args.figures, exist_ok=True)
@@ -70,14 +77,14 @@ def main():
     for cells in args.cells:
         dp = A / cells
         out = os.path.join(args.out, f"cross-check-{cells}.h5")
-        subprocess.run([args.tool, "--config", case, "--dp", repr(dp), "--end-time", repr(END_TIME),
+        run_tool([args.tool, "--config", case, "--dp", repr(dp), "--end-time", repr(END_TIME),
                         "--snapshot-interval", "0.005", "--threads", str(args.threads), "--output", out, "-q"],
-                       check=True, env=env)
+                 env=env)
         pysph_csv = os.path.join(args.out, f"cross-check-{cells}-pysph.csv")
-        subprocess.run([sys.executable, os.path.join(here, "pysph_cross_check.py"), "--openmp",
+        run_tool([sys.executable, os.path.join(here, "pysph_cross_check.py"), "--openmp",
                         "--from-checkpoint", out, "--tf", repr(END_TIME), "--csv", pysph_csv,
                         "-d", os.path.join(args.out, f"cross-check-{cells}-pysph"), "--disable-output", "-q"],
-                       check=True, env=env, stdout=subprocess.DEVNULL)
+                 env=env, stdout=subprocess.DEVNULL)
         for code, series in (("solidus-sph", solidus_series(out, dp)), ("pysph", pysph_series(pysph_csv))):
             ef, eh = errors(*series, dp)
             late = MM_HEIGHT[:, 0] >= 2.0
@@ -90,12 +97,11 @@ def main():
             curves.append((code, cells, series, dp))
             print(rows[-1], flush=True)
     path = os.path.join(args.figures, "dam_break_pysph.csv")
-    with open(path + ".tmp", "w", newline="") as f:
+    with atomic(path) as tmp, open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.4f}" if isinstance(v, float) else v) for k, v in r.items()})
-    os.replace(path + ".tmp", path)
 
     import matplotlib
     matplotlib.use("Agg")
@@ -115,7 +121,9 @@ def main():
     for ax in (ax1, ax2):
         ax.legend(fontsize=8); ax.grid(alpha=0.3)
     fig.suptitle("2D dam break, same particles: solidus-sph and PySPH (WCSPH)")
-    fig.tight_layout(); fig.savefig(os.path.join(args.figures, "dam_break_pysph.png"), dpi=120)
+    fig.tight_layout()
+    with atomic(os.path.join(args.figures, "dam_break_pysph.png")) as tmp:
+        fig.savefig(tmp, dpi=120)
 
 
 if __name__ == "__main__":

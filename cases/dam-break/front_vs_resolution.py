@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Dam break at several resolutions: surge front against Martin & Moyce (1952) and Koshizuka &
 Oka (1996) (REFERENCE-DATA.md section 3), error against wall time.
 
@@ -12,28 +12,30 @@ with --dimension 3, the same names with dam_break_3d_. Each run: cases/dam-break
 (or -3d.ini) with --dp a/cells. The 3D tank is 4a long: reference points beyond Z = 3.9 (the
 front at its end wall) are left out there.
 """
-import argparse, csv, os, subprocess, sys
-import h5py
+import argparse, csv, os, sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from experiments import A, G, KO, MM, MM_EARLY, compared  # noqa: E402
+from column_height import fluid_snapshots  # noqa: E402
+from checkpoint_input import atomic, fail, run_tool  # noqa: E402
 
 
 def front(path, timing_csv):
-    with open(timing_csv) as t:
-        head, values = t.read().split("\n")[:2]
-        timing = {c: v for c, v in zip(head.split(","), values.split(","))}
-        timing = {c: (v if c == "pair_loop_build" else float(v)) for c, v in timing.items()}
-        timing["wall_time"] = timing["wall_time_s"]
-    with h5py.File(path, "r") as f:
-        T, Z = [], []
-        for s in sorted(f["data"].keys(), key=int):
-            g = f["data"][s]
-            sp = g["particles/fluid"]
-            x, k = sp["position/x"][:], sp["kind"][:]
-            T.append(g.attrs["time"] * np.sqrt(2 * G / A))
-            Z.append(x[k == 0].max() / A)
+    try:
+        with open(timing_csv) as t:
+            head, values = t.read().split("\n")[:2]
+            timing = {c: v for c, v in zip(head.split(","), values.split(","))}
+            timing = {c: (v if c == "pair_loop_build" else float(v)) for c, v in timing.items()}
+            timing["wall_time"] = timing["wall_time_s"]
+    except (OSError, ValueError, KeyError) as e:
+        fail(f"{timing_csv}: not solidus-sph's --timing CSV ({e})")
+    # The fluid's snapshots, read (and their units checked) as every dam-break script reads them.
+    T, Z = [], []
+    for t, x, _ in fluid_snapshots(path):
+        T.append(t * np.sqrt(2 * G / A))
+        Z.append(x.max() / A)
     return np.array(T), np.array(Z), timing
 
 
@@ -51,11 +53,41 @@ def front_speed(T, Z, max_z=np.inf):
     return np.polyfit(T[m], Z[m], 1)[0]
 
 
+def executable(path):
+    """argparse type of --tool: a file this user may run (else a one-line usage error)."""
+    if not (os.path.isfile(path) and os.access(path, os.X_OK)):
+        raise argparse.ArgumentTypeError(f"'{path}' is not an executable file (expected solidus-sph)")
+    return path
+
+
+def positive_int(text):
+    """argparse type of counts that must be at least 1 (--cells, --jobs)."""
+    try:
+        v = int(text)
+    except ValueError:
+        v = 0
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"'{text}': expected a whole number >= 1")
+    return v
+
+
+def threads(text):
+    """argparse type of --threads: a whole number >= 0 (0: OpenMP's default), as solidus-sph takes."""
+    try:
+        v = int(text)
+    except ValueError:
+        v = -1
+    if v < 0:
+        raise argparse.ArgumentTypeError(f"'{text}': expected a whole number >= 0 (0: OpenMP's default)")
+    return v
+
+
 def study_arguments(description):
     """The options every dam-break study shares: the solidus-sph binary, where its runs and its
     figures go."""
     ap = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--tool", required=True, help="the solidus-sph executable (build/tools/solidus-sph/solidus-sph)")
+    ap.add_argument("--tool", required=True, type=executable,
+                    help="the solidus-sph executable (build/tools/solidus-sph/solidus-sph)")
     ap.add_argument("--out", required=True, help="folder for the runs' checkpoints (created if missing)")
     ap.add_argument("--figures", required=True,
                     help="folder for the charts and their CSV numbers (created if missing; docs/figures updates the docs)")
@@ -64,9 +96,9 @@ def study_arguments(description):
 
 def main():
     ap = study_arguments(__doc__)
-    ap.add_argument("--threads", type=int, default=1, help="OpenMP threads of each run [default 1]")
-    ap.add_argument("--cells", type=int, nargs="+", default=[20, 40, 60, 80, 120],
-                    help="resolutions, a/dp [default 20 40 60 80 120]")
+    ap.add_argument("--threads", type=threads, default=1, help="OpenMP threads of each run [1] [default 1]")
+    ap.add_argument("--cells", type=positive_int, nargs="+", default=[20, 40, 60, 80, 120],
+                    help="resolutions, cells per a = 0.1 m, i.e. dp = a/cells [1] [default 20 40 60 80 120]")
     ap.add_argument("--dimension", type=int, choices=[2, 3], default=2, help="2 or 3 [default 2]")
     args = ap.parse_args()
     name = "dam_break" if args.dimension == 2 else "dam_break_3d"
@@ -78,10 +110,10 @@ def main():
     rows, curves = [], []
     for cells in args.cells:
         out = os.path.join(args.out, f"dam-break-{args.dimension}d-{cells}.h5")
-        subprocess.run([args.tool, "--config", case, "--dp", str(A / cells), "--end-time",
+        run_tool([args.tool, "--config", case, "--dp", str(A / cells), "--end-time",
                         str(3.4 / np.sqrt(2 * G / A)), "--snapshot-interval", "0.005",
                         "--threads", str(args.threads), "--timing", out + ".timing.csv", "--output", out, "-q"],
-                       check=True, env=env)
+                 env=env)
         T, Z, timing = front(out, out + ".timing.csv")
         emm, eko = errors(T, Z, MM, max_z), errors(T, Z, KO, max_z)
         rows.append({"cells_per_a": cells, "dp_m": A / cells, "particles": int(timing["particles"]),
@@ -93,12 +125,13 @@ def main():
                      "front_speed_T_2.3_3.1": front_speed(T, Z, max_z)})
         curves.append((cells, T, Z))
         print(rows[-1], flush=True)
-    with open(os.path.join(args.figures, f"{name}_resolution.csv"), "w", newline="") as f:
+    # Results go through a temporary file and a rename: an interrupted run leaves the old ones.
+    with atomic(os.path.join(args.figures, f"{name}_resolution.csv")) as tmp, open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-    with open(os.path.join(args.figures, f"{name}_front.csv"), "w", newline="") as f:
+    with atomic(os.path.join(args.figures, f"{name}_front.csv")) as tmp, open(tmp, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["cells_per_a", "T", "Z"])
         for cells, T, Z in curves:
@@ -120,7 +153,9 @@ def main():
     ax.set_xlabel("T = t sqrt(2g/a)"); ax.set_ylabel("Z = x/a")
     ax.set_title(f"{args.dimension}D dam break: surge front")
     ax.legend(); ax.grid(alpha=0.3)
-    fig.tight_layout(); fig.savefig(os.path.join(args.figures, f"{name}_front.png"), dpi=120)
+    fig.tight_layout()
+    with atomic(os.path.join(args.figures, f"{name}_front.png")) as tmp:
+        fig.savefig(tmp, dpi=120)
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     wall = [r["wall_time_s"] for r in rows]
@@ -134,7 +169,9 @@ def main():
     ax.set_ylabel("relative front error")
     ax.set_title(f"{args.dimension}D dam break: front error against wall time")
     ax.legend(fontsize=8); ax.grid(alpha=0.3, which="both")
-    fig.tight_layout(); fig.savefig(os.path.join(args.figures, f"{name}_error_vs_wall_time.png"), dpi=120)
+    fig.tight_layout()
+    with atomic(os.path.join(args.figures, f"{name}_error_vs_wall_time.png")) as tmp:
+        fig.savefig(tmp, dpi=120)
 
 
 if __name__ == "__main__":

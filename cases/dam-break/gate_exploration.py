@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Two side studies of the 2D dam break at dp = a/40 (docs/sph.md, "Dam break"); explorations,
 not checks:
 
@@ -19,10 +19,12 @@ not checks:
 Writes <figures>/dam_break_gate.csv (one row per gate speed; speed 0 is the plain case) and
 <figures>/dam_break_front_neighbours.csv (the neighbour check). About 40 s.
 """
-import csv, os, subprocess, sys
+import argparse, csv, os, sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import atomic, run_tool  # noqa: E402
 from column_height import column_top, fluid_snapshots, height_errors  # noqa: E402
 from experiments import A, G, KO, MM, MM_HEIGHT, compared  # noqa: E402
 from front_vs_resolution import errors, study_arguments  # noqa: E402
@@ -52,10 +54,22 @@ def front_shift(path, counts=(3, 6, 10)):
     return worst
 
 
+def lifting_speed(text):
+    """argparse type of --speeds: > 0 (0 is the plain case, run anyway; a gate moving down would
+    run into the tank's floor)."""
+    try:
+        v = float(text)
+    except ValueError:
+        v = 0.0
+    if not 0 < v < 1e3:
+        raise argparse.ArgumentTypeError(f"'{text}': expected a lifting speed > 0 in m/s")
+    return v
+
+
 def main():
     ap = study_arguments(__doc__)
-    ap.add_argument("--speeds", type=float, nargs="+", default=[1.0, 2.0, 4.0],
-                    help="the gate's lifting speeds, m/s [default 1 2 4]")
+    ap.add_argument("--speeds", type=lifting_speed, nargs="+", default=[1.0, 2.0, 4.0],
+                    help="the gate's lifting speeds [m/s] [default 1 2 4]")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     os.makedirs(args.figures, exist_ok=True)
@@ -67,9 +81,9 @@ def main():
         gate = [] if v == 0 else ["--boundary-plate", f"{A} 0 {A + 3 * DP} 0.21",
                                   "--plate-motion", f"0 0 {v} 0 0 0 0 0",
                                   "--domain", f"-0.05 -0.05 0.55 {0.21 + v * END_TIME + 0.1}"]
-        subprocess.run([args.tool, "--config", case, "--dp", str(DP), "--end-time",
+        run_tool([args.tool, "--config", case, "--dp", str(DP), "--end-time",
                         str(END_TIME), "--snapshot-interval", "0.005", "--threads", "1",
-                        "--output", out, "-q"] + gate, check=True, env=env)
+                        "--output", out, "-q"] + gate, env=env)
         T, Z, up, times, top = [], [], None, [], []
         for t, x, y, vy in fluid_snapshots(out, "velocity/y"):
             times.append(t)
@@ -96,12 +110,13 @@ def main():
         if v == 0:
             shift = front_shift(out)
             print("front shift (dp) when only particles with >= n neighbours count:", shift, flush=True)
-            with open(os.path.join(args.figures, "dam_break_front_neighbours.csv"), "w", newline="") as f:
+            with atomic(os.path.join(args.figures, "dam_break_front_neighbours.csv")) as tmp, \
+                    open(tmp, "w", newline="") as f:
                 w = csv.writer(f)
                 w.writerow(["min_neighbours", "largest_front_shift_dp_T_ge_1"])
                 for n, d in shift.items():
                     w.writerow([n, f"{d:.4g}"])
-    with open(os.path.join(args.figures, "dam_break_gate.csv"), "w", newline="") as f:
+    with atomic(os.path.join(args.figures, "dam_break_gate.csv")) as tmp, open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         for r in rows:

@@ -41,8 +41,10 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import atomic  # noqa: E402
 from experiments import A, G, KO, MM, MM_EARLY, MM_HEIGHT, compared  # noqa: E402
-from front_vs_resolution import errors, front_speed  # noqa: E402
+from front_vs_resolution import errors, front_speed, positive_int  # noqa: E402
 from column_height import fluid_snapshots, height_errors  # noqa: E402
 
 LENGTH, HEIGHT = 5 * A, 3 * A  # tank, m
@@ -300,11 +302,11 @@ def main():
     ap.add_argument("--out", required=True, help="folder for the OpenFOAM cases (created if missing)")
     ap.add_argument("--figures", required=True,
                     help="folder for the chart and its CSV numbers (created if missing; docs/figures updates the docs)")
-    ap.add_argument("--cells", type=int, nargs="+", default=[20, 40, 80],
-                    help="resolutions, cells per a = 0.1 m [default 20 40 80]")
+    ap.add_argument("--cells", type=positive_int, nargs="+", default=[20, 40, 80],
+                    help="resolutions, cells per a = 0.1 m [1] [default 20 40 80]")
     ap.add_argument("--walls", nargs="+", choices=["slip", "noSlip"], default=["slip", "noSlip"],
                     help="wall conditions for the velocity [default slip noSlip]")
-    ap.add_argument("--max-courant", type=float, default=0.25,
+    ap.add_argument("--max-courant", type=float, default=0.25,  # checked > 0 below
                     help="largest Courant number of the adaptive step (flow and interface), 1 [default 0.25]")
     ap.add_argument("--height-bands", nargs="+", default=["0:5", "5:10", "20:25", "40:50"],
                     help="bands of distance from the left wall, mm (from:to), in which each run's column "
@@ -321,6 +323,8 @@ def main():
             raise ValueError
     except ValueError:
         raise SystemExit(f"--height-bands {' '.join(args.height_bands)}: expected from:to pairs in mm, from < to")
+    if not args.max_courant > 0:
+        raise SystemExit(f"--max-courant {args.max_courant:g}: expected a Courant number > 0")
     for tool in ("blockMesh", "setFields", "interFoam"):
         if not args.plot_only and shutil.which(tool) is None:
             raise SystemExit(f"{tool}: not found; install OpenFOAM with pipelines/setup-debian.sh --benchmarks")
@@ -371,12 +375,13 @@ def main():
             curves.append((walls, cells, T, Z, tau, H, H_water))
             print({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in rows[-1].items()}, flush=True)
 
-    with open(os.path.join(args.figures, "dam_break_openfoam.csv"), "w", newline="") as f:
+    # Results through a temporary file and a rename (checkpoint_input.atomic): never half written.
+    with atomic(os.path.join(args.figures, "dam_break_openfoam.csv")) as tmp, open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-    with open(os.path.join(args.figures, "dam_break_openfoam_front.csv"), "w", newline="") as f:
+    with atomic(os.path.join(args.figures, "dam_break_openfoam_front.csv")) as tmp, open(tmp, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["walls", "cells_per_a", "T", "Z", "tau", "H", "H_water"])
         for walls, cells, T, Z, tau, H, H_water in curves:
@@ -389,7 +394,8 @@ def main():
     sph = os.path.join(args.figures, "dam_break_front.csv")
     if os.path.exists(sph):
         d = np.genfromtxt(sph, delimiter=",", names=True)
-        with open(os.path.join(args.figures, "dam_break_openfoam_vs_sph.csv"), "w", newline="") as f:
+        with atomic(os.path.join(args.figures, "dam_break_openfoam_vs_sph.csv")) as tmp, \
+                open(tmp, "w", newline="") as f:
             w = csv.writer(f)
             w.writerow(["sph_cells_per_a", "openfoam_walls", "openfoam_cells_per_a", "mean_difference",
                         "mean_abs_difference", "max_abs_difference"])
@@ -423,7 +429,9 @@ def main():
     ax.set_xlabel("T = t sqrt(2g/a)"); ax.set_ylabel("Z = x/a")
     ax.set_title("2D dam break: a volume-of-fluid solver's front")
     ax.legend(fontsize=7); ax.grid(alpha=0.3)
-    fig.tight_layout(); fig.savefig(os.path.join(args.figures, "dam_break_openfoam.png"), dpi=120)
+    fig.tight_layout()
+    with atomic(os.path.join(args.figures, "dam_break_openfoam.png")) as tmp:
+        fig.savefig(tmp, dpi=120)
 
 
 if __name__ == "__main__":

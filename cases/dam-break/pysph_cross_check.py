@@ -58,7 +58,8 @@ class DamBreak2DCrossCheck(Application):
 
     def consume_user_options(self):
         o = self.options
-        self.source = read_solidus_checkpoint(o.from_checkpoint)
+        # 2D: masses per metre of depth (kg/m), as PySPH's 2D scheme takes them.
+        self.source = read_solidus_checkpoint(o.from_checkpoint, dimension=2)
         h = np.concatenate([self.source['fluid']['h'], self.source['boundary']['h']])
         if h.max() > h.min() * (1 + 1e-12):
             raise SystemExit('%s: smoothing_length varies; expected one h' % o.from_checkpoint)

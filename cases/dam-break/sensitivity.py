@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Dam break at the default resolution (a/40): how the surge front's lead over Martin & Moyce
 (1952) and Koshizuka & Oka (1996) depends on each numerical parameter of the model.
 
@@ -12,13 +12,15 @@ the artificial viscosity's kinematic viscosity, nu_art = alpha c0 h / 8 in 2D (M
 Rep. Prog. Phys. 68, 1703, section 4.2), with the resolution sweep's runs
 (<figures>/dam_break_resolution.csv, written by front_vs_resolution.py) beside them.
 """
-import csv, os, subprocess, sys
+import csv, os, sys
 from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import atomic, fail, run_tool  # noqa: E402
 from experiments import A, G, KO, MM, compared  # noqa: E402
-from front_vs_resolution import errors, front, front_speed, study_arguments  # noqa: E402
+from front_vs_resolution import errors, front, front_speed, positive_int, study_arguments  # noqa: E402
 
 DEFAULT = {"alpha": 0.1, "sound-speed": 20.0, "h-factor": 1.3, "dp": A / 40}
 # (label, options changed from the case file). The pairs with alpha * c0 = 2 m/s keep the
@@ -57,7 +59,7 @@ def run(tool, out_dir, index, label, changed):
            "--timing", out + ".timing.csv", "--output", out, "-q"]
     for k, v in changed.items():
         cmd += [f"--{k}", str(v)]
-    subprocess.run(cmd, check=True, env=dict(os.environ, OMP_WAIT_POLICY="passive"))
+    run_tool(cmd, env=dict(os.environ, OMP_WAIT_POLICY="passive"))
     T, Z, timing = front(out, out + ".timing.csv")
     emm, eko = errors(T, Z, MM), errors(T, Z, KO)
     p = dict(DEFAULT, **{k: v for k, v in changed.items() if k in DEFAULT})
@@ -76,20 +78,28 @@ def run(tool, out_dir, index, label, changed):
 
 def main():
     ap = study_arguments(__doc__)
-    ap.add_argument("--jobs", type=int, default=2, help="runs at once, one thread each [default 2]")
-    ap.add_argument("--plot-only", action="store_true", help="redraw the chart from the CSV, run nothing")
+    ap.add_argument("--jobs", type=positive_int, default=2, help="runs at once, one thread each [1] [default 2]")
+    ap.add_argument("--plot-only", action="store_true",
+                    help="redraw the chart from <figures>/dam_break_sensitivity.csv, run nothing (--tool and "
+                         "--out are still required but unused) [default: off]")
     args = ap.parse_args()
     table = os.path.join(args.figures, "dam_break_sensitivity.csv")
     if args.plot_only:
-        with open(table) as f:
-            rows = [{k: (v if k in ("run", "options") else float(v)) for k, v in r.items()} for r in csv.DictReader(f)]
+        try:
+            with open(table) as f:
+                rows = [{k: (v if k in ("run", "options") else float(v)) for k, v in r.items()}
+                        for r in csv.DictReader(f)]
+        except (OSError, ValueError, TypeError, AttributeError) as e:
+            fail(f"{table}: cannot read the study's CSV, as this script writes it ({e})")
+        if not rows or "nu_art_m2_s" not in rows[0]:
+            fail(f"{table}: no rows with nu_art_m2_s: expected the CSV this script writes")
         return plot(rows, args.figures)
     os.makedirs(args.out, exist_ok=True)
     os.makedirs(args.figures, exist_ok=True)
     with ThreadPoolExecutor(args.jobs) as pool:
         rows = list(pool.map(lambda a: run(args.tool, args.out, a[0], *a[1]), enumerate(RUNS)))
     print(f"Martin & Moyce: dZ/dT = {front_speed(MM[:, 0], MM[:, 1]):.3f} over T = 2.3-3.1")
-    with open(table, "w", newline="") as f:
+    with atomic(table) as tmp, open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         for r in rows:
@@ -134,7 +144,9 @@ def plot(rows, figures):
     ax.set_ylabel("mean front error vs Martin & Moyce, T >= 1 [%] (> 0: leads)")
     ax.set_title("2D dam break (a/40 unless marked): front lead against nu_art")
     ax.legend(fontsize=7); ax.grid(alpha=0.3, which="both")
-    fig.tight_layout(); fig.savefig(os.path.join(figures, "dam_break_sensitivity.png"), dpi=120)
+    fig.tight_layout()
+    with atomic(os.path.join(figures, "dam_break_sensitivity.png")) as tmp:
+        fig.savefig(tmp, dpi=120)
 
 
 if __name__ == "__main__":

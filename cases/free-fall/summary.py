@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """What a free-fall run did, snapshot by snapshot (the figures of docs/sph.md, "Free fall"):
 the lowest fluid particle, the spread (radius from the block's axis that 99.9 % of the fluid
 particles lie within, and the largest), the fluid particles below the substrate's underside
@@ -7,9 +7,12 @@ the run and which time-step criterion bound the steps.
 
   /usr/bin/python3 cases/free-fall/summary.py runs/free-fall.h5
 """
+import os
 import sys
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import open_checkpoint, species, values  # noqa: E402
 
 AXIS = (0.0775, 0.0775)  # the block's vertical axis, m (fluid-block "0 0 0 0.155 0.155 0.155")
 SUBSTRATE_BOTTOM = -0.03  # m (boundary-plate "... -0.03 ... 0")
@@ -17,14 +20,14 @@ CRITERIA = {0: "force", 1: "acoustic-viscous", 2: "viscous"}
 
 
 def main(path):
-    with h5py.File(path, "r") as f:
+    with open_checkpoint(path, "sph") as f:  # a wrong file: one line naming it
         lo, hi, wall_hi = np.inf, -np.inf, -np.inf
         print("t [s]  lowest fluid z [m]  r 99.9 % [m]  r max [m]  below substrate  fluid density [kg/m^3]")
         for s in sorted(f["data"].keys(), key=int):
             g = f["data"][s]
-            sp = g["particles/fluid"]
-            x, y, z = (sp["position/" + c][:] for c in "xyz")
-            rho, fl = sp["density"][:], sp["kind"][:] == 0
+            sp = species(g, "fluid", path)
+            x, y, z = (values(sp, "position/" + c, "m", path) for c in "xyz")
+            rho, fl = values(sp, "density", "kg/m^3", path), values(sp, "kind", None, path) == 0
             r = np.hypot(x[fl] - AXIS[0], y[fl] - AXIS[1])
             lo, hi = min(lo, rho[fl].min()), max(hi, rho[fl].max())
             if (~fl).any():
@@ -32,6 +35,8 @@ def main(path):
             print(f"{g.attrs['time']:.3f}  {z[fl].min():.3f}  {np.percentile(r, 99.9):.3f}  {r.max():.3f}  "
                   f"{int((z[fl] < SUBSTRATE_BOTTOM).sum())}  {rho[fl].min():.0f}-{rho[fl].max():.0f}")
         print(f"fluid density over the run: {lo:.0f}-{hi:.0f} kg/m^3; wall density up to {wall_hi:.0f}")
+        if "series/run" not in f:
+            raise SystemExit(f"{path}: no series/run (expected a solidus-sph checkpoint)")
         run = f["series/run"]
         binding, counts = np.unique(run["dt_binding"][:], return_counts=True)
         print("binding criterion of the sampled steps:",
@@ -39,6 +44,8 @@ def main(path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
+    if len(sys.argv) != 2 or sys.argv[1].startswith("-"):
+        # --help (or a wrong call): the usage; exit 0 for --help, 2 otherwise
+        print(__doc__, file=sys.stdout if sys.argv[1:] in (["-h"], ["--help"]) else sys.stderr)
+        sys.exit(0 if sys.argv[1:] in (["-h"], ["--help"]) else 2)
     main(sys.argv[1])

@@ -2,15 +2,33 @@
 """Chart of a Gleeble C45 heating run: programme, control thermocouple, centre and surface at
 mid-span, and the Joule power, from a solidus-heat checkpoint.
 
-    plot.py heat.h5 out.png
-"""
-import sys
-import h5py
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
+    /usr/bin/python3 cases/gleeble-c45/plot.py runs/gleeble-c45/heat.h5 out.png
 
-f = h5py.File(sys.argv[1], "r")
+The chart is written atomically (a temporary file renamed onto out.png); its format follows
+out.png's extension (png, pdf, svg).
+"""
+import argparse
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import atomic, fail, open_checkpoint  # noqa: E402
+
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("checkpoint", help="a solidus-heat checkpoint of the scene (cases/gleeble-c45/heat.ini)")
+ap.add_argument("chart", help="the chart to write (.png, .pdf or .svg)")
+args = ap.parse_args()
+if os.path.splitext(args.chart)[1].lower() not in (".png", ".pdf", ".svg"):
+    fail(f"{args.chart}: expected a chart name ending in .png, .pdf or .svg")
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+f = open_checkpoint(args.checkpoint, "heat")  # a wrong file: one line naming it
+for group in ("series/control", "series/probes", "series/energy"):
+    if group not in f:
+        fail(f"{args.checkpoint}: no {group} (expected a solidus-heat checkpoint of the Gleeble scene)")
 c, p, e = f["series/control"], f["series/probes"], f["series/energy"]
 fig, (a, b) = plt.subplots(2, 1, figsize=(8, 7), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
 a.plot(c["time"][1:], c["setpoint"][1:] - 273.15, "k--", lw=1, label="programme")
@@ -31,4 +49,7 @@ ax2.plot(c["time"][:], c["error"][:], color="tab:red", lw=0.6)
 ax2.set_ylabel("control error (K)", color="tab:red")
 ax2.set_ylim(-5, 5)
 fig.tight_layout()
-fig.savefig(sys.argv[2], dpi=110)
+# The pipeline's target: renamed into place only once complete (make would otherwise take a
+# chart cut short by an interrupt for an up-to-date one).
+with atomic(args.chart) as tmp:
+    fig.savefig(tmp, dpi=110)

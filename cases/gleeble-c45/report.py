@@ -1,16 +1,20 @@
 #!/usr/bin/python3
 """Summarise a solidus-heat checkpoint of the Gleeble C45 scene against the seed's FEM figures.
 
-    report.py heat.h5 [--material ../materials/c45.csv]
+    /usr/bin/python3 cases/gleeble-c45/report.py runs/gleeble-c45/heat.h5
 
 Prints: the largest control error after the first second of each programme segment, the
 centre and surface temperature at mid-span at the end of heating, their difference, the
 length of the zone above the solidus (on the axis and on the surface), the energy balance,
 and the peak power / voltage / current.
 """
+import argparse
+import os
 import sys
-import h5py
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import fail, open_checkpoint  # noqa: E402
 
 SOLIDUS_C = 1412.42
 SEED = {"centre": 1421.5, "surface": 1380.0, "difference": 41.25}
@@ -40,7 +44,13 @@ def config_value(config, key, default):
 
 
 def main():
-    f = h5py.File(sys.argv[1], "r")
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("checkpoint", help="a solidus-heat checkpoint of the scene (cases/gleeble-c45/heat.ini)")
+    path = ap.parse_args().checkpoint
+    f = open_checkpoint(path, "heat")  # a wrong file: one line naming it, not a traceback
+    for group in ("series/control", "series/probes", "series/energy", "mesh/nodes"):
+        if group not in f:
+            fail(f"{path}: no {group} (expected a solidus-heat checkpoint of the Gleeble scene)")
     config = f.attrs["config"]
     config = config.decode() if isinstance(config, bytes) else str(config)
     programme = config_value(config, "programme", "ramp 20 1350; ramp 1 1430; hold 30")

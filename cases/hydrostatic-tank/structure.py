@@ -18,25 +18,30 @@ starting fluid block):
 docs/sph.md ("A fluid at rest") quotes these for cases/hydrostatic-tank at several --h-factor.
 """
 import argparse
+import os
+import sys
 
-import h5py
 import numpy as np
 from scipy.spatial import cKDTree
 from scipy.special import sph_harm
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from checkpoint_input import open_checkpoint, species, values  # noqa: E402
 
 
 def snapshots(path):
     """(time [s], ids, positions (n, 3) [m], velocities (n, 3) [m/s], smoothing length [m]) of the
     fluid particles of each snapshot, sorted by id."""
-    with h5py.File(path, "r") as f:
+    # The file's stage, species and units are checked: a wrong file is one line naming it.
+    with open_checkpoint(path, "sph") as f:
         for s in sorted(f["data"].keys(), key=int):
             g = f["data"][s]
-            sp = g["particles/fluid"]
-            fluid = sp["kind"][:] == 0
-            ids = sp["id"][:][fluid]
+            sp = species(g, "fluid", path)
+            fluid = values(sp, "kind", None, path) == 0
+            ids = values(sp, "id", None, path)[fluid]
             order = np.argsort(ids)
-            x = np.stack([sp["position/" + c][:][fluid] for c in "xyz"], axis=1)[order]
-            v = np.stack([sp["velocity/" + c][:][fluid] for c in "xyz"], axis=1)[order]
+            x = np.stack([values(sp, "position/" + c, "m", path)[fluid] for c in "xyz"], axis=1)[order]
+            v = np.stack([values(sp, "velocity/" + c, "m/s", path)[fluid] for c in "xyz"], axis=1)[order]
             h = sp["smoothing_length"]
             h = float(h.attrs["value"]) if "value" in h.attrs else float(h[:][fluid][0])
             yield g.attrs["time"], ids[order], x, v, h

@@ -11,6 +11,7 @@ other than Wendland C2, gravity other than the default, or a scene that is not o
 a x a x 2a at the origin of a tank as deep as the column.
 """
 
+import os
 import shlex
 import sys
 
@@ -22,6 +23,8 @@ DEFAULTS = {'dimension': '3', 'h-factor': '1.3', 'sound-speed': '30', 'alpha': '
 def read_case(path):
     """key -> value of a CLI11 INI case file (comments, quotes and sections handled)."""
     values = {}
+    if not os.path.isfile(path):
+        raise SystemExit('%s: no such file (expected a solidus-sph case file)' % path)
     with open(path) as f:
         for n, line in enumerate(f, 1):
             line = line.strip()

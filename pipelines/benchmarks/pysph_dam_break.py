@@ -88,13 +88,25 @@ def dam_break_scene(a, dp, tank_length, tank_height, layers):
     return fluid, pts[~inside]
 
 
-def read_solidus_checkpoint(path, step=None):
-    """Fluid and boundary particles of a Solidus checkpoint (docs/checkpoint-format.md).
+def read_solidus_checkpoint(path, step=None, dimension=3):
+    """Fluid and boundary particles of a Solidus checkpoint (docs/checkpoint-format.md) of a
+    `dimension`-D scene: its mass must be in kg (3D) or kg/m (2D, per metre of depth), the
+    unit PySPH's scheme of that dimension takes, so a checkpoint of the other dimension is
+    refused rather than run with masses off by a factor of a length.
 
     Returns {kind: dict(x, y, z, m, rho, h)} for kind 'fluid' (0) and 'boundary' (1, and
     2 = fixed to an FE node, which moves with the FE solid: a boundary here)."""
     import h5py
-    with h5py.File(path, 'r') as f:
+    if not os.path.isfile(path):
+        raise SystemExit('%s: no such file (expected a Solidus checkpoint with particles)' % path)
+    try:
+        f = h5py.File(path, 'r')
+    except OSError:
+        raise SystemExit('%s: not an HDF5 file (expected a Solidus checkpoint with particles)' % path)
+    units = {'position/x': 'm', 'position/y': 'm', 'position/z': 'm',
+             'mass': 'kg' if dimension == 3 else 'kg/m', 'density': 'kg/m^3',
+             'smoothing_length': 'm'}
+    with f:
         if 'data' not in f:
             raise SystemExit('%s: no /data group: not a Solidus checkpoint' % path)
         steps = sorted(f['data'].keys(), key=int)
@@ -103,10 +115,23 @@ def read_solidus_checkpoint(path, step=None):
         key = steps[0] if step is None else str(step)
         if key not in f['data']:
             raise SystemExit('%s: no step %s in /data (has %s)' % (path, key, steps))
+        if 'particles' not in f['data'][key]:
+            raise SystemExit('%s: step %s holds no particles (a %s checkpoint; expected an SPH '
+                             'or seed one)' % (path, key, f.attrs.get('stage', 'non-particle')))
         species = f['data'][key]['particles']
         out = {'fluid': [], 'boundary': []}
+        if len(species) == 0:
+            raise SystemExit('%s: step %s holds no particles' % (path, key))
         for name in species:
             sp = species[name]
+            for record, unit in units.items():
+                if record not in sp:
+                    raise SystemExit('%s: no %s in species %s' % (path, record, name))
+                got = sp[record].attrs.get('unit')
+                got = got.decode() if isinstance(got, bytes) else got
+                if got != unit:
+                    raise SystemExit("%s: %s/%s is in '%s', expected '%s' (a %dD run's)"
+                                     % (path, name, record, got, unit, dimension))
             kind = sp['kind'][()]
             rec = dict(x=sp['position/x'][()], y=sp['position/y'][()],
                        z=sp['position/z'][()], m=sp['mass'][()],

@@ -46,7 +46,7 @@ while [ $# -gt 0 ]; do
     --out) out="$2"; shift 2 ;;
     --solidus-sph) solidus_sph="$2"; shift 2 ;;
     --pysph-only) pysph_only=1; shift ;;
-    -h|--help) sed -n '2,25p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,26p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "pysph_vs_solidus.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done

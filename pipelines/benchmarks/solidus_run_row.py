@@ -56,8 +56,11 @@ def main():
                     help='1 for solidus-sph --integrator verlet, 2 for symplectic')
     o = ap.parse_args()
 
-    with open(o.log) as f:
-        found = [SUMMARY.search(line) for line in f]
+    try:
+        with open(o.log) as f:
+            found = [SUMMARY.search(line) for line in f]
+    except OSError as e:
+        raise SystemExit('%s: cannot read the run\'s log (%s)' % (o.log, e.strerror))
     found = [m for m in found if m]
     if not found:
         raise SystemExit('%s: no "<n> steps to t = ... neighbours" line: did solidus-sph finish?'
@@ -67,7 +70,12 @@ def main():
     mean_neighbours_all = float(m.group(6))
 
     import h5py
-    with h5py.File(o.checkpoint, 'r') as f:
+    try:
+        f = h5py.File(o.checkpoint, 'r')
+    except OSError:
+        raise SystemExit('%s: no such file or not HDF5 (expected the run\'s solidus-sph checkpoint)'
+                         % o.checkpoint)
+    with f:
         keys = sorted(f['data'].keys(), key=int)
         counts = []
         for key in (keys[0], keys[-1]):

@@ -1,0 +1,95 @@
+"""What the case scripts share to read their input and write their results, so that a user's
+mistake gives one line naming the file and what was expected (exit status 1), not a Python
+traceback, and a result is never left half written:
+
+- open_checkpoint(path, stage): the HDF5 file of a Solidus checkpoint of that stage
+  (schema "solidus-checkpoint", attribute stage = "sph", "heat", ...) holding a snapshot;
+- values(group, name, unit, path): a dataset's values after checking its 'unit' attribute
+  (the tools check it on read too: a 2D mass is in kg/m, a 3D one in kg);
+- run_tool(command): a tool's run, its failure one line;
+- atomic(path): a temporary name beside path that is renamed onto it when the block ends
+  without an error.
+"""
+import contextlib
+import os
+import subprocess
+import sys
+
+
+def fail(message):
+    """Stops the script with `message` on one line of stderr, prefixed by the script's name."""
+    raise SystemExit(f"{os.path.basename(sys.argv[0])}: {message}")
+
+
+def _text(value):
+    return value.decode() if isinstance(value, bytes) else (None if value is None else str(value))
+
+
+def open_checkpoint(path, stage):
+    """The open h5py.File of the solidus-`stage` checkpoint at `path` (read only)."""
+    import h5py
+    expected = f"a solidus-{stage} checkpoint"
+    if not os.path.isfile(path):
+        fail(f"{path}: no such file (expected {expected})")
+    try:
+        f = h5py.File(path, "r")
+    except OSError:
+        fail(f"{path}: not an HDF5 file (expected {expected})")
+    schema, got = _text(f.attrs.get("schema")), _text(f.attrs.get("stage"))
+    if schema != "solidus-checkpoint" or got is None:
+        f.close()
+        fail(f"{path}: not a Solidus checkpoint (expected {expected})")
+    if got != stage:
+        f.close()
+        fail(f"{path}: a solidus-{got} checkpoint (expected {expected})")
+    if "data" not in f or len(f["data"]) == 0:
+        f.close()
+        fail(f"{path}: holds no snapshot (expected {expected} with snapshots)")
+    return f
+
+
+def values(group, name, unit, path):
+    """group[name][()] after checking its 'unit' attribute is `unit` (None: not checked)."""
+    if name not in group:
+        fail(f"{path}: no {group.name}/{name} (expected {unit or 'a dataset'})")
+    ds = group[name]
+    got = _text(ds.attrs.get("unit"))
+    if unit is not None and got != unit:
+        fail(f"{path}: {ds.name} is in '{got}', expected '{unit}'")
+    return ds[()]
+
+
+def species(snapshot, name, path):
+    """The particle species `name` of a snapshot group ("fluid" for a scene run)."""
+    if "particles" not in snapshot or name not in snapshot["particles"]:
+        have = ", ".join(snapshot["particles"].keys()) if "particles" in snapshot else "none"
+        fail(f"{path}: snapshot {snapshot.name} has no particle species '{name}' (has {have}): "
+             "expected a run of a scene (not of an --input checkpoint)")
+    return snapshot["particles"][name]
+
+
+def run_tool(command, **kwargs):
+    """subprocess.run(command, check=True, **kwargs), a failure one line naming the tool."""
+    try:
+        result = subprocess.run(command, **kwargs)
+    except OSError as e:
+        fail(f"{command[0]}: cannot run it ({e.strerror}): expected the tool's executable (--tool)")
+    if result.returncode != 0:
+        out = command[command.index("--output") + 1] if "--output" in command else "its output"
+        fail(f"{os.path.basename(command[0])} failed (exit {result.returncode}) writing {out}; "
+             f"the command: {' '.join(command)}")
+    return result
+
+
+@contextlib.contextmanager
+def atomic(path):
+    """Yields a temporary path beside `path`, renamed onto it when the block succeeds (removed
+    when it fails): a reader never sees a half-written result."""
+    base, ext = os.path.splitext(path)
+    tmp = f"{base}.tmp{os.getpid()}{ext}"  # keeps the extension: matplotlib picks the format by it
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
