@@ -146,20 +146,43 @@ TEST(SphInputs, SceneThatWouldNotBeWhatWasAskedIsAnInputError) {
   EXPECT_NO_THROW(run_sph(ok, sphtest::quiet_context()));
 }
 
-// A seed input brings its particles: scene options beside it are refused, not ignored.
-TEST(SphInputs, SceneOptionsBesideAnInputAreRefused) {
-  solidus::test::TempDir dir;
+namespace {
+// A one-step run of the 2D dam break at dp = 0.01 m, to give another run its particles
+// (species "fluid") as --input.
+std::filesystem::path scene_checkpoint(const solidus::test::TempDir& dir) {
   SphOptions scene = sphtest::dam_break_2d(0.01, dir / "scene.h5");
   scene.max_steps = 1;
   run_sph(scene, sphtest::quiet_context());
+  return dir / "scene.h5";
+}
+
+// The message of the InputError run_sph(o) throws, or "(ran)".
+std::string input_error(const SphOptions& o) {
+  try {
+    run_sph(o, sphtest::quiet_context());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(ran)";
+}
+}  // namespace
+
+// A seed input brings its particles: scene options beside it are refused, not ignored.
+TEST(SphInputs, SceneOptionsBesideAnInputAreRefused) {
+  solidus::test::TempDir dir;
   SphOptions o;
-  o.input = dir / "scene.h5";
+  o.input = scene_checkpoint(dir);
+  o.species = "fluid";
   o.output = dir / "x.h5";
+  o.max_steps = 2;
+  o.snapshot_interval = 0.0;
+  // Without scene options the input runs, so the refusals below are the options'.
+  EXPECT_EQ(input_error(o), "(ran)");
   o.dp = 0.5;
-  EXPECT_THROW(run_sph(o, sphtest::quiet_context()), InputError);
+  EXPECT_NE(input_error(o).find("--dp: describes a scene, not used with --input"), std::string::npos) << input_error(o);
   o.dp = SphOptions{}.dp;
   o.fluid_blocks = {"0 0 0 1 1 1"};
-  EXPECT_THROW(run_sph(o, sphtest::quiet_context()), InputError);
+  EXPECT_NE(input_error(o).find("--fluid-block: describes a scene"), std::string::npos) << input_error(o);
 }
 
 namespace {
@@ -225,11 +248,8 @@ TEST(SphTool, FailedWriteLeavesTheResumedFileAsItWas) {
 // against the inputs as it checks a new one), and the input is left as it was.
 TEST(SphInputs, ResumeIsNotWrittenOverTheInput) {
   solidus::test::TempDir dir;
-  SphOptions scene = sphtest::dam_break_2d(0.01, dir / "scene.h5");
-  scene.max_steps = 1;
-  run_sph(scene, sphtest::quiet_context());
   SphOptions o;
-  o.input = dir / "scene.h5";
+  o.input = scene_checkpoint(dir);
   o.species = "fluid";
   o.output = dir / "part.h5";
   o.max_steps = 2;
