@@ -36,6 +36,16 @@ struct ParticleSet {
   std::map<std::string, Extra> extra;
 
   std::size_t size() const { return x.size(); }
+  /// Calls visit(name, array) for every record but the extras, by the names the solvers'
+  /// field lists use (sph::FieldInfo::record).
+  template <class Self, class Visit>
+  static void for_each_record(Self& s, Visit&& visit) {
+    visit("x", s.x), visit("y", s.y), visit("z", s.z);
+    visit("vx", s.vx), visit("vy", s.vy), visit("vz", s.vz);
+    visit("mass", s.mass), visit("density", s.density), visit("enthalpy", s.enthalpy);
+    visit("temperature", s.temperature), visit("smoothing_length", s.smoothing_length);
+    visit("kind", s.kind), visit("node_id", s.node_id), visit("id", s.id);
+  }
   void resize(std::size_t n);   // every array, node_id filled with -1, kind with fluid
   void reserve(std::size_t n);
   // Appends one particle (extras get 0).

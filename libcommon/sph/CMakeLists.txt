@@ -9,9 +9,12 @@ add_library(solidus_sph STATIC
   flow_rates_avx512.cpp
   kernels.cpp
   neighbour_search.cpp
+  particle_io.cpp
   particles.cpp
   scene.cpp
   solver.cpp
+  sph_options.cpp
+  sph_setup.cpp
   sph_stage.cpp
   time_stepping.cpp
 )

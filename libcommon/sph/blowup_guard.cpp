@@ -17,7 +17,7 @@ std::string fmt(const char* f, double a) {
 std::string describe_particle(const ParticleArrays& p, std::size_t i, std::int64_t step, double time) {
   char b[256];
   std::snprintf(b, sizeof b, "particle id %llu (%s) at (%.6g, %.6g, %.6g) m, step %lld, t = %.6g s",
-                static_cast<unsigned long long>(p.id[i]), p.kind[i] == kind_fluid ? "fluid" : "boundary",
+                static_cast<unsigned long long>(p.id[i]), p.kind[i] == Kind::fluid ? "fluid" : p.kind[i] == Kind::boundary ? "boundary" : "fe_coupled",
                 p.x[i], p.y[i], p.z[i], static_cast<long long>(step), time);
   return b;
 }
@@ -27,13 +27,13 @@ std::string where(const ParticleArrays& p, std::size_t i, std::int64_t step, dou
 }
 }  // namespace
 
-std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& g, double rho_ref,
-                                  std::int64_t step, double time) {
+std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& g, std::int64_t step,
+                                  double time) {
   const std::size_t n = p.size();
   // Find the first offender of each kind in parallel (min index: order-independent).
   std::size_t bad_finite = n, bad_density = n, bad_domain = n;
-  const double lo = rho_ref * (1.0 - g.max_density_deviation);
-  const double hi = rho_ref * (1.0 + g.max_density_deviation);
+  // The band is each particle's own: solidification gives the solid a reference density of its own.
+  const double lo_factor = 1.0 - g.max_density_deviation, hi_factor = 1.0 + g.max_density_deviation;
 #pragma omp parallel for schedule(static) reduction(min : bad_finite, bad_density, bad_domain)
   for (std::size_t i = 0; i < n; ++i) {
     const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) &&
@@ -43,7 +43,7 @@ std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& 
       bad_finite = std::min(bad_finite, i);
       continue;
     }
-    if (p.rho[i] < lo || p.rho[i] > hi) bad_density = std::min(bad_density, i);
+    if (p.rho[i] < p.rho_ref[i] * lo_factor || p.rho[i] > p.rho_ref[i] * hi_factor) bad_density = std::min(bad_density, i);
     if (!g.domain.contains(p.x[i], p.y[i], p.z[i], g.dim)) bad_domain = std::min(bad_domain, i);
   }
   if (bad_finite < n)
@@ -52,8 +52,9 @@ std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& 
   if (bad_density < n)
     return BlowUp{"density runaway",
                   "blow-up: density runaway: " + where(p, bad_density, step, time) + " has density " +
-                      fmt("%.6g", p.rho[bad_density]) + " kg/m^3, outside [" + fmt("%.6g", lo) + ", " +
-                      fmt("%.6g", hi) + "] (--max-density-deviation " +
+                      fmt("%.6g", p.rho[bad_density]) + " kg/m^3, outside [" +
+                      fmt("%.6g", p.rho_ref[bad_density] * lo_factor) + ", " +
+                      fmt("%.6g", p.rho_ref[bad_density] * hi_factor) + "] (--max-density-deviation " +
                       fmt("%g", g.max_density_deviation) + ")"};
   if (bad_domain < n)
     return BlowUp{"particle left the domain",

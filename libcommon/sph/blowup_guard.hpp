@@ -25,8 +25,8 @@ struct BlowUp {
 };
 
 /// Checks the state after a step; the first offending particle in memory order is reported.
-std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& g, double rho_ref,
-                                  std::int64_t step, double time);
+/// The density band is around each particle's reference density.
+std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& g, std::int64_t step, double time);
 /// Checks a time step before it is taken; `particle` is the one whose criterion binds.
 std::optional<BlowUp> check_dt(double dt, const GuardSettings& g, const ParticleArrays& p,
                                std::size_t particle, std::int64_t step, double time,

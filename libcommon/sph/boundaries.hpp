@@ -32,7 +32,21 @@ struct PrescribedMotion {
 void move_boundaries(ParticleArrays& p, const std::vector<PrescribedMotion>& motions, double t);
 
 /// DualSPHysics' floor on boundary density: a wall particle whose density falls below the
-/// reference would pull fluid towards the wall (negative pressure), so it is held at rho_ref.
-void clamp_boundary_density(ParticleArrays& p, double rho_ref);
+/// reference would pull fluid towards the wall (negative pressure), so it is held at its
+/// reference density.
+void clamp_boundary_density(ParticleArrays& p);
+
+}  // namespace solidus::sph
+
+namespace solidus::sph {
+
+/// Gives every boundary and fe_coupled particle the volume m/rho of the median fluid
+/// particle, at its own density. A seed's fe_coupled particle carries the mass of the FE
+/// material around its node (rho times the lumped nodal volume, 100-300 times a lattice
+/// particle's on the Gleeble seed); as a dynamic boundary particle its m/rho is the volume it
+/// stands for within the kernel, and with the nodal masses the default seed blows up at
+/// step 2. The FE coupling of the hybrid stage carries the nodal mass on its own side. No
+/// fluid particles: nothing changes.
+void give_walls_the_fluid_lattice_volume(ParticleArrays& p);
 
 }  // namespace solidus::sph

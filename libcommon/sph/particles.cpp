@@ -1,45 +1,52 @@
 #include "sph/particles.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace solidus::sph {
 
 void ParticleArrays::resize(std::size_t n) {
-  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &rho, &vx_prev, &vy_prev, &vz_prev, &rho_prev, &mass,
-                  &x_ref, &y_ref, &z_ref, &temperature, &enthalpy})
-    a->resize(n, 0.0);
-  motion.resize(n, -1);
-  kind.resize(n, kind_fluid);
-  id.resize(n, 0);
-  node_id.resize(n, -1);
+  const std::size_t old = size();
+  for_each_field(*this, [n](const FieldInfo&, auto& a) { a.resize(n); });
+  for (std::size_t i = old; i < n; ++i) {
+    motion[i] = -1;
+    node_id[i] = -1;
+    kind[i] = Kind::fluid;
+  }
 }
 
-namespace {
-template <class T>
-void apply(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
-  scratch.resize(a.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
-  a.swap(scratch);
+void ParticleArrays::push_back(double px, double py, double pz, double m, double density, Kind k) {
+  const std::size_t i = size();
+  resize(i + 1);
+  x[i] = x_ref[i] = px;
+  y[i] = y_ref[i] = py;
+  z[i] = z_ref[i] = pz;
+  rho[i] = rho_prev[i] = density;
+  mass[i] = m;
+  kind[i] = k;
+  id[i] = i;
 }
-}  // namespace
 
 void ParticleArrays::permute(const std::vector<std::uint32_t>& order) {
-  std::vector<double> sd;
-  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &rho, &vx_prev, &vy_prev, &vz_prev, &rho_prev, &mass,
-                  &x_ref, &y_ref, &z_ref, &temperature, &enthalpy})
-    apply(*a, order, sd);
-  std::vector<std::int32_t> s32;
-  apply(motion, order, s32);
-  std::vector<std::int8_t> s8;
-  apply(kind, order, s8);
-  std::vector<std::uint64_t> su;
-  apply(id, order, su);
-  std::vector<std::int64_t> s64;
-  apply(node_id, order, s64);
+  for_each_field(*this, [&order](const FieldInfo&, auto& a) {
+    std::remove_reference_t<decltype(a)> scratch(a.size());
+    for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
+    a.swap(scratch);
+  });
+}
+
+void ParticleArrays::start_history() {
+  vx_prev = vx;
+  vy_prev = vy;
+  vz_prev = vz;
+  rho_prev = rho;
+  x_ref = x;
+  y_ref = y;
+  z_ref = z;
 }
 
 std::size_t ParticleArrays::fluid_count() const {
-  return std::size_t(std::count(kind.begin(), kind.end(), kind_fluid));
+  return std::size_t(std::count(kind.begin(), kind.end(), Kind::fluid));
 }
 
 }  // namespace solidus::sph

@@ -43,24 +43,15 @@ std::array<long, 3> lattice_count(const Box& b, double dp, int dim, const char* 
   return n;
 }
 
-void add(ParticleArrays& p, double x, double y, double z, double m, double rho, std::int8_t kind,
-         std::int32_t motion, double temperature) {
-  p.x.push_back(x);
-  p.y.push_back(y);
-  p.z.push_back(z);
-  p.x_ref.push_back(x);
-  p.y_ref.push_back(y);
-  p.z_ref.push_back(z);
-  for (auto* a : {&p.vx, &p.vy, &p.vz, &p.vx_prev, &p.vy_prev, &p.vz_prev, &p.enthalpy})
-    a->push_back(0.0);
-  p.temperature.push_back(temperature);
-  p.rho.push_back(rho);
-  p.rho_prev.push_back(rho);
-  p.mass.push_back(m);
-  p.kind.push_back(kind);
-  p.motion.push_back(motion);
-  p.id.push_back(p.id.size());
-  p.node_id.push_back(-1);
+// Scene particles are of the scene's one fluid: its reference density, and the temperature
+// the scene gives (the material's viscosity is set by the stage).
+void add(ParticleArrays& p, double x, double y, double z, double m, double rho, Kind kind, std::int32_t motion,
+         const SceneSpec& spec, double rho_ref) {
+  p.push_back(x, y, z, m, rho, kind);
+  const std::size_t i = p.size() - 1;
+  p.motion[i] = motion;
+  p.temperature[i] = spec.temperature;
+  p.rho_ref[i] = rho_ref;
 }
 
 }  // namespace
@@ -152,7 +143,7 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
           // Hydrostatic start: p = rho_ref g depth below the block's top, rho from Tait.
           const double rho = spec.hydrostatic ? eos.density(eos.rho_ref * g * (top - r[up])) : eos.rho_ref;
           r[up] += spec.drop_height;
-          add(p, r[0], r[1], r[2], mass, rho, kind_fluid, -1, spec.temperature);
+          add(p, r[0], r[1], r[2], mass, rho, Kind::fluid, -1, spec, eos.rho_ref);
           const std::size_t last = p.size() - 1;
           p.vx[last] = p.vx_prev[last] = spec.velocity[0];
           p.vy[last] = p.vy_prev[last] = spec.velocity[1];
@@ -187,7 +178,7 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
           if (inside) continue;
           const double x = b.lo[0] + (double(i) + 0.5) * dp, y = b.lo[1] + (double(j) + 0.5) * dp,
                        z = dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0;
-          add(p, x, y, z, mass, wall_density(x, y, z), kind_boundary, -1, spec.temperature);
+          add(p, x, y, z, mass, wall_density(x, y, z), Kind::boundary, -1, spec, eos.rho_ref);
         }
   }
 
@@ -207,8 +198,8 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
       for (long j = 0; j < n[1]; ++j)
         for (long i = 0; i < n[0]; ++i)
           add(p, b.lo[0] + (double(i) + 0.5) * dp, b.lo[1] + (double(j) + 0.5) * dp,
-              dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0, mass, eos.rho_ref, kind_boundary,
-              plate_motion[q], spec.temperature);
+              dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0, mass, eos.rho_ref, Kind::boundary,
+              plate_motion[q], spec, eos.rho_ref);
   }
   move_boundaries(p, motions, 0.0);
   return p;

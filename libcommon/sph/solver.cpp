@@ -23,10 +23,14 @@ FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, std::i
     for (auto* a : {&x0_, &y0_, &z0_, &vx0_, &vy0_, &vz0_, &rho0_}) a->assign(n, 0.0);
   view_.resize(n);
   rates_.resize(n);
+  fields_ = {{&ParticleArrays::rho, &ParticleArrays::rho_prev, &FlowSolver::drho_, &FlowSolver::rho0_, false, true},
+             {&ParticleArrays::vx, &ParticleArrays::vx_prev, &FlowSolver::ax_, &FlowSolver::vx0_, true, false},
+             {&ParticleArrays::vy, &ParticleArrays::vy_prev, &FlowSolver::ay_, &FlowSolver::vy0_, true, false},
+             {&ParticleArrays::vz, &ParticleArrays::vz_prev, &FlowSolver::az_, &FlowSolver::vz0_, true, false}};
 }
 
 std::optional<BlowUp> FlowSolver::check() const {
-  return check_state(p_, s_.guard, s_.eos.rho_ref, step_, time_);
+  return check_state(p_, s_.guard, step_, time_);
 }
 
 void FlowSolver::mark_gathering_particles() {
@@ -36,7 +40,7 @@ void FlowSolver::mark_gathering_particles() {
   cell_active_.assign(nc, 0);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
-    if (p_.kind[m] == kind_fluid || p_.motion[m] >= 0) cell_active_[cells_.cell[k]] = 1;
+    if (p_.kind[m] == Kind::fluid || p_.motion[m] >= 0) cell_active_[cells_.cell[k]] = 1;
   }
   const int reach = s_.terms.cells_per_support;
   const int len[3] = {cells_.nx(), cells_.ny(), s_.terms.dim == 3 ? cells_.nz() : 1};
@@ -60,7 +64,7 @@ void FlowSolver::mark_gathering_particles() {
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
-    view_.gathers[k] = (p_.kind[m] == kind_fluid || p_.motion[m] >= 0) ? 1 : cell_active_[cells_.cell[k]];
+    view_.gathers[k] = (p_.kind[m] == Kind::fluid || p_.motion[m] >= 0) ? 1 : cell_active_[cells_.cell[k]];
   }
 }
 
@@ -69,11 +73,12 @@ std::int64_t FlowSolver::evaluate_rates() {
   cells_.build(p_, grid_);
   const double lx = s_.guard.domain.lo[0], ly = s_.guard.domain.lo[1],
                lz = s_.terms.dim == 3 ? s_.guard.domain.lo[2] : 0.0;
-  const TaitEos eos = s_.eos;
-  const double b = eos.b(), inv_rho_ref = 1.0 / eos.rho_ref;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
+    TaitEos eos = s_.eos;  // of this particle's reference density
+    eos.rho_ref = p_.rho_ref[m];
+    const double b = eos.b(), inv_rho_ref = 1.0 / eos.rho_ref;
     view_.x[k] = float(p_.x[m] - lx);
     view_.y[k] = float(p_.y[m] - ly);
     view_.z[k] = float(p_.z[m] - lz);
@@ -88,7 +93,7 @@ std::int64_t FlowSolver::evaluate_rates() {
     view_.p_over_rho2[k] = float(pressure / (rho * rho));
     view_.sound_speed[k] = float(eos.gamma == 7.0 ? eos.c0 * r3 : eos.sound_speed(rho));
     view_.mass[k] = float(p_.mass[m]);
-    view_.fluid[k] = p_.kind[m] == kind_fluid ? 1.0f : 0.0f;
+    view_.fluid[k] = p_.kind[m] == Kind::fluid ? 1.0f : 0.0f;
   }
   mark_gathering_particles();
   compute_flow_rates(s_.terms, cells_, view_, rates_, movers_);
@@ -97,7 +102,7 @@ std::int64_t FlowSolver::evaluate_rates() {
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
-    const bool fluid = p_.kind[m] == kind_fluid;
+    const bool fluid = p_.kind[m] == Kind::fluid;
     ax_[m] = fluid ? double(rates_.ax[k]) + gx : 0.0;
     ay_[m] = fluid ? double(rates_.ay[k]) + gy : 0.0;
     az_[m] = fluid ? double(rates_.az[k]) + gz : 0.0;
@@ -119,39 +124,43 @@ DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
     }
   };
   const double h = s_.terms.h;
-  const TaitEos& eos = s_.eos;
   const std::size_t n = p_.size();
   Min force, acoustic;
+  double nu_max = 0.0;
 #pragma omp parallel
   {
     Min f, a;
+    double nu = 0.0;
 #pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
-      if (p_.kind[i] == kind_fluid) {
+      if (p_.kind[i] == Kind::fluid) {
         const double acc = std::sqrt(ax_[i] * ax_[i] + ay_[i] * ay_[i] + az_[i] * az_[i]);
         if (acc > 0.0) f.take(std::sqrt(h / acc), i);
       }
+      TaitEos eos = s_.eos;
+      eos.rho_ref = p_.rho_ref[i];
       const double r = p_.rho[i] / eos.rho_ref;
       const double ci = eos.gamma == 7.0 ? eos.c0 * r * r * r : eos.sound_speed(p_.rho[i]);
       a.take(h / (ci + visc_max_[i]), i);
+      nu = std::max(nu, p_.nu[i]);
     }
 #pragma omp critical
     {
       force.take(f.value, f.at);
       acoustic.take(a.value, a.at);
+      nu_max = std::max(nu_max, nu);
     }
   }
   DtCriteria c;
   c.force = force.value;
   c.acoustic_viscous = acoustic.value;
-  const double nu = s_.terms.laminar.nu;
-  if (nu > 0.0) c.viscous = 0.125 * h * h / nu;
+  // The most viscous particle sets the explicit viscous limit.
+  if (nu_max > 0.0) c.viscous = 0.125 * h * h / nu_max;
   if (binding_particle) *binding_particle = c.force <= c.acoustic_viscous ? force.at : acoustic.at;
   return c;
 }
 
 std::optional<BlowUp> FlowSolver::advance(StepReport& report) {
-  const std::size_t n = p_.size();
   if (s_.reorder_every > 0 && step_ % s_.reorder_every == 0) p_.permute(space_filling_order(p_, grid_));
   report = StepReport{};
   report.pairs = evaluate_rates();
@@ -162,80 +171,102 @@ std::optional<BlowUp> FlowSolver::advance(StepReport& report) {
   report.binding = choice.binding;
   if (auto bad = check_dt(choice.dt, s_.guard, p_, binding_particle, step_, time_, to_string(choice.binding)))
     return bad;
-  const double dt = choice.dt;
-  const double rho_ref = s_.eos.rho_ref;
-
-  if (s_.integrator == Integrator::verlet) {
-    const bool first_order = s_.verlet_correction_every <= 1 || step_ % s_.verlet_correction_every == 0;
-    const double half_dt2 = 0.5 * dt * dt;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double rho_new = first_order ? p_.rho[i] + dt * drho_[i] : p_.rho_prev[i] + 2.0 * dt * drho_[i];
-      p_.rho_prev[i] = p_.rho[i];
-      p_.rho[i] = rho_new;
-      if (p_.kind[i] != kind_fluid) continue;
-      double vx = first_order ? p_.vx[i] + dt * ax_[i] : p_.vx_prev[i] + 2.0 * dt * ax_[i];
-      double vy = first_order ? p_.vy[i] + dt * ay_[i] : p_.vy_prev[i] + 2.0 * dt * ay_[i];
-      double vz = first_order ? p_.vz[i] + dt * az_[i] : p_.vz_prev[i] + 2.0 * dt * az_[i];
-      p_.x[i] += dt * p_.vx[i] + half_dt2 * ax_[i];
-      p_.y[i] += dt * p_.vy[i] + half_dt2 * ay_[i];
-      p_.z[i] += dt * p_.vz[i] + half_dt2 * az_[i];
-      p_.vx_prev[i] = p_.vx[i];
-      p_.vy_prev[i] = p_.vy[i];
-      p_.vz_prev[i] = p_.vz[i];
-      p_.vx[i] = vx;
-      p_.vy[i] = vy;
-      p_.vz[i] = vz;
-    }
-    time_ += dt;
-    move_boundaries(p_, s_.motions, time_);
-    clamp_boundary_density(p_, rho_ref);
-  } else {
-    // Predictor: half step with the rates at n.
-    const double hdt = 0.5 * dt;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      x0_[i] = p_.x[i];
-      y0_[i] = p_.y[i];
-      z0_[i] = p_.z[i];
-      vx0_[i] = p_.vx[i];
-      vy0_[i] = p_.vy[i];
-      vz0_[i] = p_.vz[i];
-      rho0_[i] = p_.rho[i];
-      p_.rho[i] += hdt * drho_[i];
-      if (p_.kind[i] != kind_fluid) continue;
-      p_.x[i] += hdt * p_.vx[i];
-      p_.y[i] += hdt * p_.vy[i];
-      p_.z[i] += hdt * p_.vz[i];
-      p_.vx[i] += hdt * ax_[i];
-      p_.vy[i] += hdt * ay_[i];
-      p_.vz[i] += hdt * az_[i];
-    }
-    move_boundaries(p_, s_.motions, time_ + hdt);
-    clamp_boundary_density(p_, rho_ref);
-    report.pairs += evaluate_rates();
-    report.force_evaluations = 2;
-    // Corrector with the rates at n + 1/2.
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double eps = -drho_[i] / p_.rho[i] * dt;
-      p_.rho[i] = rho0_[i] * (2.0 - eps) / (2.0 + eps);
-      p_.rho_prev[i] = p_.rho[i];
-      if (p_.kind[i] != kind_fluid) continue;
-      const double vx = vx0_[i] + dt * ax_[i], vy = vy0_[i] + dt * ay_[i], vz = vz0_[i] + dt * az_[i];
-      p_.x[i] = x0_[i] + hdt * (vx0_[i] + vx);
-      p_.y[i] = y0_[i] + hdt * (vy0_[i] + vy);
-      p_.z[i] = z0_[i] + hdt * (vz0_[i] + vz);
-      p_.vx[i] = p_.vx_prev[i] = vx;
-      p_.vy[i] = p_.vy_prev[i] = vy;
-      p_.vz[i] = p_.vz_prev[i] = vz;
-    }
-    time_ += dt;
-    move_boundaries(p_, s_.motions, time_);
-    clamp_boundary_density(p_, rho_ref);
-  }
+  if (s_.integrator == Integrator::verlet)
+    verlet_step(choice.dt);
+  else
+    symplectic_step(choice.dt, report);
   ++step_;
-  return check_state(p_, s_.guard, rho_ref, step_, time_);
+  return check_state(p_, s_.guard, step_, time_);
+}
+
+void FlowSolver::update_boundaries(double t) {
+  move_boundaries(p_, s_.motions, t);
+  clamp_boundary_density(p_);
+}
+
+void FlowSolver::verlet_step(double dt) {
+  const std::size_t n = p_.size();
+  const bool first_order = s_.verlet_correction_every <= 1 || step_ % s_.verlet_correction_every == 0;
+  // Positions first: they take the velocity at n.
+  const double half_dt2 = 0.5 * dt * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != Kind::fluid) continue;
+    p_.x[i] += dt * p_.vx[i] + half_dt2 * ax_[i];
+    p_.y[i] += dt * p_.vy[i] + half_dt2 * ay_[i];
+    p_.z[i] += dt * p_.vz[i] + half_dt2 * az_[i];
+  }
+  for (const IntegratedField& f : fields_) {
+    std::vector<double>& q = p_.*f.value;
+    std::vector<double>& q_prev = p_.*f.previous;
+    const std::vector<double>& rate = this->*f.rate;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (f.fluid_only && p_.kind[i] != Kind::fluid) continue;
+      const double q_new = first_order ? q[i] + dt * rate[i] : q_prev[i] + 2.0 * dt * rate[i];
+      q_prev[i] = q[i];
+      q[i] = q_new;
+    }
+  }
+  time_ += dt;
+  update_boundaries(time_);
+}
+
+void FlowSolver::symplectic_step(double dt, StepReport& report) {
+  const std::size_t n = p_.size();
+  const double hdt = 0.5 * dt;
+  // Predictor: half a step with the rates at n (positions first: they take the velocity at n).
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    x0_[i] = p_.x[i];
+    y0_[i] = p_.y[i];
+    z0_[i] = p_.z[i];
+    if (p_.kind[i] != Kind::fluid) continue;
+    p_.x[i] += hdt * p_.vx[i];
+    p_.y[i] += hdt * p_.vy[i];
+    p_.z[i] += hdt * p_.vz[i];
+  }
+  for (const IntegratedField& f : fields_) {
+    std::vector<double>& q = p_.*f.value;
+    std::vector<double>& q0 = this->*f.start;
+    const std::vector<double>& rate = this->*f.rate;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      q0[i] = q[i];
+      if (f.fluid_only && p_.kind[i] != Kind::fluid) continue;
+      q[i] += hdt * rate[i];
+    }
+  }
+  update_boundaries(time_ + hdt);
+  report.pairs += evaluate_rates();
+  report.force_evaluations = 2;
+  // Corrector with the rates at n + 1/2; positions last: they take the velocities at n and n+1.
+  for (const IntegratedField& f : fields_) {
+    std::vector<double>& q = p_.*f.value;
+    std::vector<double>& q_prev = p_.*f.previous;
+    const std::vector<double>& q0 = this->*f.start;
+    const std::vector<double>& rate = this->*f.rate;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (f.corrected_as_density) {
+        const double eps = -rate[i] / q[i] * dt;
+        q[i] = q0[i] * (2.0 - eps) / (2.0 + eps);
+      } else {
+        if (f.fluid_only && p_.kind[i] != Kind::fluid) continue;
+        q[i] = q0[i] + dt * rate[i];
+      }
+      q_prev[i] = q[i];
+    }
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != Kind::fluid) continue;
+    p_.x[i] = x0_[i] + hdt * (vx0_[i] + p_.vx[i]);
+    p_.y[i] = y0_[i] + hdt * (vy0_[i] + p_.vy[i]);
+    p_.z[i] = z0_[i] + hdt * (vz0_[i] + p_.vz[i]);
+  }
+  time_ += dt;
+  update_boundaries(time_);
 }
 
 StateSummary FlowSolver::summary() const {
@@ -245,7 +276,7 @@ StateSummary FlowSolver::summary() const {
   for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
     s.min_density = std::min(s.min_density, p_.rho[i]);
     s.max_density = std::max(s.max_density, p_.rho[i]);
-    if (p_.kind[i] != kind_fluid) continue;
+    if (p_.kind[i] != Kind::fluid) continue;
     const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
     s.kinetic_energy += 0.5 * p_.mass[i] * v2;
     s.max_speed = std::max(s.max_speed, std::sqrt(v2));

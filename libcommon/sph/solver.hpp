@@ -1,9 +1,14 @@
 #pragma once
 /// @brief Weakly compressible SPH flow solver: one class that owns the particle state, the
-/// cell grid and the scratch arrays, and advances the state one adaptive time step at a time.
+/// cell grid and the scratch arrays, and advances the state one adaptive time step at a time
+/// (setup in the constructor, advance(), and the state for output: no files or options here).
 /// Physics: flow_rates.hpp; integration and time step: time_stepping.hpp; walls:
 /// boundaries.hpp; self-diagnosis: blowup_guard.hpp. No allocation in the step loop once
 /// the first step has sized the scratch arrays.
+///
+/// The integrator steps a list of first-order fields, dq/dt = rate (velocity, density; the
+/// heat issue adds enthalpy), each over its particles, and the positions from the velocities:
+/// a new integrated field is one entry in that list, not a fourth copy of each branch.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -21,7 +26,9 @@ namespace solidus::sph {
 
 struct SolverSettings {
   FlowTermsConfig terms;                   // dimension, kernel, h, viscosity, density diffusion
-  TaitEos eos;                             // rho_ref, c0, gamma = 7
+  // c0 and gamma = 7. Its rho_ref is the scene's, from which setup gives each particle its
+  // own (ParticleArrays::rho_ref): the solver reads only the particles'.
+  TaitEos eos;
   std::array<double, 3> gravity{0, 0, -9.80665};  // m/s^2
   Integrator integrator = Integrator::verlet;
   int verlet_correction_every = 40;        // steps
@@ -70,6 +77,26 @@ class FlowSolver {
   // Flags the boundary particles that have a fluid or moving particle within reach.
   void mark_gathering_particles();
   DtCriteria criteria(std::size_t* binding_particle) const;
+
+  // A field dq/dt = rate that the integrator steps: value and previous (Verlet's n-1) are the
+  // particles', rate and start (the symplectic scheme's q^n) the solver's scratch.
+  struct IntegratedField {
+    std::vector<double> ParticleArrays::*value;
+    std::vector<double> ParticleArrays::*previous;
+    std::vector<double> FlowSolver::*rate;
+    std::vector<double> FlowSolver::*start;
+    bool fluid_only;  // momentum: the fluid's only (boundary particles do not solve it)
+    // Density: the symplectic corrector q^n (2 - eps)/(2 + eps), eps = -(rate/q)^{n+1/2} dt,
+    // which conserves mass exactly for a linear rate; others: q^n + dt rate^{n+1/2}.
+    bool corrected_as_density;
+  };
+  // The fields this solver integrates (fixed at construction), positions aside: they follow
+  // the velocity fields.
+  std::vector<IntegratedField> fields_;
+  void verlet_step(double dt);
+  void symplectic_step(double dt, StepReport& report);
+  // The walls' prescribed motion at time t and their density floor.
+  void update_boundaries(double t);
 
   SolverSettings s_;
   ParticleArrays p_;

@@ -10,6 +10,7 @@ add_executable(test_sph
   test_interrupt.cpp
   test_kernels.cpp
   test_neighbours.cpp
+  test_particle_fields.cpp
   test_standing_wave.cpp
 )
 target_include_directories(test_sph PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)

@@ -128,7 +128,7 @@ TEST_P(SphLatticeAtRest, DisplacementGrowsAtTheRateOfTheLinearAnalysis) {
   const double rho0 = setup.settings.eos.density(p0);
   double mass = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == kind_fluid) mass = p.mass[i];
+    if (p.kind[i] == Kind::fluid) mass = p.mass[i];
   // The analysis in its units (dp = rho = c0 = 1): the pressure term scales with
   // (p / rho) (m / rho) / (c0^2 dp^dim); m / rho is the particle's volume, dp^dim here to 2 %.
   const double p_scaled = p0 / rho0 * (mass / rho0) / (c0 * c0 * std::pow(dp, c.dim));
@@ -159,7 +159,7 @@ TEST_P(SphLatticeAtRest, DisplacementGrowsAtTheRateOfTheLinearAnalysis) {
   // would vanish on every site of a mode at the zone's edge, k dp = pi).
   std::array<double, 3> origin{0, 0, 0};
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.kind[i] == kind_fluid) origin = {p.x[i], p.y[i], p.z[i]};
+    if (p.kind[i] == Kind::fluid) origin = {p.x[i], p.y[i], p.z[i]};
   auto phase = [&](const std::array<double, 3>& r) {
     double kr = 0.0;
     for (int a = 0; a < c.dim; ++a) kr += least.k[a] * (r[a] - origin[a]) / dp;
@@ -176,7 +176,7 @@ TEST_P(SphLatticeAtRest, DisplacementGrowsAtTheRateOfTheLinearAnalysis) {
   std::vector<char> inside(p.size(), 0);
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.rho[i] = p.rho_prev[i] = rho0;
-    if (p.kind[i] != kind_fluid) continue;
+    if (p.kind[i] != Kind::fluid) continue;
     const std::array<double, 3> r{p.x[i], p.y[i], p.z[i]};
     lattice_site[p.id[i]] = r;
     // The interior: at least 3 h from every wall, where the lattice is the analysis's.
@@ -203,7 +203,7 @@ TEST_P(SphLatticeAtRest, DisplacementGrowsAtTheRateOfTheLinearAnalysis) {
     std::complex<double> projected = 0.0;
     int n = 0;
     for (std::size_t i = 0; i < q.size(); ++i) {
-      if (q.kind[i] != kind_fluid || !inside[q.id[i]]) continue;
+      if (q.kind[i] != Kind::fluid || !inside[q.id[i]]) continue;
       const auto& s = lattice_site[q.id[i]];
       const double d[3] = {q.x[i] - s[0], q.y[i] - s[1], q.z[i] - s[2]};
       double along = 0.0;
@@ -320,7 +320,7 @@ TEST_P(SphHydrostaticTankAtRest, StaysPutOrSettlesIntoTheLatticeTheAnalysisFinds
       LatticeDynamics(KernelType::wendland_c2, Lattice::hexagonal, h_factor / hex_spacing, p_scaled).least(48).stable();
   std::vector<char> inside(n_particles, 0);
   for (std::size_t i = 0; i < n_particles; ++i) {
-    inside[start.id[i]] = start.kind[i] == kind_fluid && start.x[i] > 3 * H && start.x[i] < 0.4 - 3 * H &&
+    inside[start.id[i]] = start.kind[i] == Kind::fluid && start.x[i] > 3 * H && start.x[i] < 0.4 - 3 * H &&
                           start.y[i] > 3 * H && start.y[i] < depth - 3 * H;
   }
   FlowSolver solver(std::move(setup.settings), std::move(setup.particles));

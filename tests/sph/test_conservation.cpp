@@ -51,6 +51,8 @@ TEST(SphConservation, MomentumOfAFreeBlob) {
           p.vy[m] = p.vy_prev[m] = -std::sin(5.0 * p.x[m]);
           p.rho[m] = p.rho_prev[m] = 1000.0 * (1.0 + 0.01 * std::cos(9.0 * p.x[m]));
           p.mass[m] = 1000.0 * std::pow(dp, dim);
+          p.rho_ref[m] = 1000.0;
+          p.nu[m] = 1e-3;
           p.id[m] = m;
         }
     auto momentum = [](const ParticleArrays& q, int axis) {

@@ -98,7 +98,7 @@ WaveResult standing_wave(const WaveCase& c) {
     int moved = 0;
     for (std::size_t i = 0; i < q.size(); ++i) {
       const std::size_t j = q.id[i];
-      if (q.kind[i] != kind_fluid || j >= p.size()) continue;
+      if (q.kind[i] != Kind::fluid || j >= p.size()) continue;
       const double d = std::hypot(q.x[i] - p.x[j], q.y[i] - p.y[j]);
       sum2 += d * d;
       largest = std::max(largest, d);
@@ -112,7 +112,7 @@ WaveResult standing_wave(const WaveCase& c) {
   // Stretch each fluid column to the surface H + eta(x): positions, hydrostatic densities below
   // the new surface, and masses scaled with the column so that m / rho stays the particle's area.
   for (std::size_t i = 0; i < p.x.size(); ++i) {
-    if (p.kind[i] != kind_fluid) continue;
+    if (p.kind[i] != Kind::fluid) continue;
     const double stretch = 1.0 + A * std::cos(k * p.x[i]) / H;
     p.y[i] = p.y_ref[i] = p.y[i] * stretch;
     p.rho[i] = p.rho_prev[i] = eos.density(eos.rho_ref * g * (H * stretch - p.y[i]));
@@ -127,7 +127,7 @@ WaveResult standing_wave(const WaveCase& c) {
     const auto& q = solver.particles();
     double m = 0.0, mx = 0.0;
     for (std::size_t i = 0; i < q.x.size(); ++i)
-      if (q.kind[i] == kind_fluid) {
+      if (q.kind[i] == Kind::fluid) {
         m += q.mass[i];
         mx += q.mass[i] * q.x[i];
       }
@@ -265,7 +265,7 @@ TEST_P(SphShearStiffness, DISABLED_ParticlesDisplacedWithoutCompressionStayAtRes
     if (!c.gravity) p.rho[i] = p.rho_prev[i] = rho0;  // else the scene's hydrostatic densities
     ASSERT_LT(p.id[i], p.size()) << "a scene numbers its particles 0..n-1";
     rest[p.id[i]] = {p.x[i], p.y[i]};
-    if (p.kind[i] != kind_fluid) continue;
+    if (p.kind[i] != Kind::fluid) continue;
     const auto s = shape(p.x[i], p.y[i]);
     p.x[i] = p.x_ref[i] = p.x[i] + U * s[0];
     p.y[i] = p.y_ref[i] = p.y[i] + U * s[1];
@@ -275,7 +275,7 @@ TEST_P(SphShearStiffness, DISABLED_ParticlesDisplacedWithoutCompressionStayAtRes
     const auto& q = solver.particles();
     double num = 0.0, den = 0.0;
     for (std::size_t i = 0; i < q.size(); ++i) {
-      if (q.kind[i] != kind_fluid) continue;
+      if (q.kind[i] != Kind::fluid) continue;
       const auto& r = rest[q.id[i]];
       const auto s = shape(r[0], r[1]);
       num += (q.x[i] - r[0]) * s[0] + (q.y[i] - r[1]) * s[1];

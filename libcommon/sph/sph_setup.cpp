@@ -1,0 +1,208 @@
+// From the options to the solver's settings and initial particles: a scene, or the particles
+// of a seed (or SPH) checkpoint.
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/units.hpp"
+#include "io/checkpoint.hpp"
+#include "sph/particle_io.hpp"
+#include "sph/sph_stage.hpp"
+
+namespace solidus::sph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+
+std::vector<double> numbers(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  std::vector<double> v;
+  std::string tok;
+  while (in >> tok) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(tok, &used));
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      throw InputError(option + ": '" + text + "' is not a list of numbers");
+    }
+  }
+  return v;
+}
+
+std::array<double, 3> vector_option(const std::string& text, int dim, const std::string& option) {
+  const auto v = numbers(text, option);
+  // In 2D a third number is accepted only as 0: anything else would be dropped silently.
+  if ((v.size() != std::size_t(dim) && v.size() != 3) || (dim == 2 && v.size() == 3 && v[2] != 0.0))
+    throw InputError(option + ": '" + text + "' needs " + std::to_string(dim) + " numbers" +
+                     (dim == 2 ? " (a 2D run lies in the x-y plane)" : ""));
+  return {v[0], v[1], v.size() == 3 && dim == 3 ? v[2] : 0.0};
+}
+
+Box box_option(const std::string& text, int dim, const std::string& option) {
+  const auto v = numbers(text, option);
+  if (v.size() != std::size_t(2 * dim))
+    throw InputError(option + ": '" + text + "' needs " + std::to_string(2 * dim) + " numbers (x0 y0" +
+                     (dim == 3 ? " z0 x1 y1 z1)" : " x1 y1)"));
+  Box b;
+  for (int a = 0; a < dim; ++a) {
+    b.lo[a] = v[std::size_t(a)];
+    b.hi[a] = v[std::size_t(dim + a)];
+    if (!(b.hi[a] > b.lo[a]))
+      throw InputError(option + ": '" + text + "' has its upper corner not above its lower corner");
+  }
+  return b;
+}
+
+ParticleArrays particles_from_seed(const fs::path& input, const std::string& species, double* h, int* dim) {
+  io::CheckpointReader r(input, {io::Stage::seed, io::Stage::sph});
+  r.require_complete();
+  *dim = r.dimension();  // an SPH checkpoint's particles may be a 2D run's
+  const auto set = r.read_particles(-1, species);
+  if (set.size() == 0) throw InputError(input.string() + ": species '" + species + "' has no particles");
+  ParticleArrays p = particles_from_set(set);
+  *h = *std::max_element(set.smoothing_length.begin(), set.smoothing_length.end());
+  if (!(*h > 0.0)) throw InputError(input.string() + ": particles have no positive smoothing_length");
+  give_walls_the_fluid_lattice_volume(p);
+  return p;
+}
+
+}  // namespace
+
+namespace {
+
+bool valid_species(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(),
+                     [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; });
+}
+
+// A seed input brings its own particles: the options that describe a scene would be ignored.
+void refuse_scene_options_with_input(const SphOptions& o) {
+  const SphOptions d;
+  const std::pair<bool, const char*> given[] = {
+      {o.dimension != d.dimension, "--dimension"},       {o.dp != d.dp, "--dp"},
+      {o.h_factor != d.h_factor, "--h-factor"},          {!o.fluid_blocks.empty(), "--fluid-block"},
+      {!o.boundary_tanks.empty(), "--boundary-tank"},    {!o.boundary_plates.empty(), "--boundary-plate"},
+      {!o.plate_motions.empty(), "--plate-motion"},      {o.wall_layers != d.wall_layers, "--wall-layers"},
+      {o.velocity != d.velocity, "--velocity"},          {o.drop_height != d.drop_height, "--drop-height"},
+      {o.hydrostatic != d.hydrostatic, "--hydrostatic"}, {o.temperature_C != d.temperature_C, "--temperature-C"}};
+  for (const auto& [differs, name] : given)
+    if (differs)
+      throw InputError(std::string(name) + ": describes a scene, not used with --input (the particles, their spacing "
+                       "and smoothing length come from " + o.input.string() + ")");
+}
+
+}  // namespace
+
+SphSetup setup_from(const SphOptions& o) {
+  SphSetup s;
+  SolverSettings& st = s.settings;
+  const bool from_input = !o.input.empty();
+  if (from_input) refuse_scene_options_with_input(o);
+  if (!o.species.empty() && !valid_species(o.species))
+    throw InputError("--species: '" + o.species + "' is not a name of letters, digits, '_', '-' or '.'");
+  if (!from_input && !(o.h_factor > 0.5))
+    throw InputError("--h-factor: " + format_g(o.h_factor) + " leaves every particle without neighbours (the support 2h "
+                     "must reach the nearest particle at dp): expected more than 0.5");
+  double h = o.h_factor * o.dp;
+  int dim = o.dimension;
+  if (from_input) {
+    s.species = o.species.empty() ? "steel" : o.species;
+    s.particles = particles_from_seed(o.input, s.species, &h, &dim);
+  }
+  st.terms.dim = dim;
+  if (o.gravity.empty()) {
+    st.gravity = {0, 0, 0};
+    st.gravity[std::size_t(dim - 1)] = -units::standard_gravity;
+  } else {
+    st.gravity = vector_option(o.gravity, dim, "--gravity");
+  }
+  if (from_input) {
+    double rho_ref = o.rho_ref;
+    if (rho_ref <= 0.0) {
+      double sum = 0.0;
+      std::size_t count = 0;
+      for (std::size_t i = 0; i < s.particles.size(); ++i)
+        if (s.particles.kind[i] == Kind::fluid) {
+          sum += s.particles.rho[i];
+          ++count;
+        }
+      if (count == 0) throw InputError(o.input.string() + ": no fluid particles to run");
+      rho_ref = sum / double(count);
+    }
+    st.eos.rho_ref = rho_ref;
+  } else {
+    s.species = o.species.empty() ? "fluid" : o.species;
+    st.eos.rho_ref = o.rho_ref > 0.0 ? o.rho_ref : 1000.0;
+  }
+  st.eos.c0 = o.sound_speed;
+  st.terms.h = h;
+  st.terms.kernel = kernel_from_string(o.kernel);
+  st.terms.artificial.alpha = float(o.alpha);
+  st.terms.artificial.beta = float(o.beta);
+  st.terms.artificial.wall_factor = float(o.wall_viscosity_factor);
+  st.terms.laminar.nu = float(o.viscosity);
+  st.terms.diffusion = density_diffusion_from_string(o.density_diffusion);
+  DensityDiffusionTerm& dd = st.terms.diffusion_term;
+  dd.coefficient = float(2.0 * o.delta * h * o.sound_speed);
+  dd.set_hydrostatic(st.eos.rho_ref, st.eos.b(), st.eos.gamma, st.gravity.data(), 2.0 * h);
+  st.integrator = integrator_from_string(o.integrator);
+  st.verlet_correction_every = o.verlet_correction_every;
+  st.cfl = o.cfl;
+  st.reorder_every = o.reorder_every;
+  st.terms.cells_per_support = o.cells_per_support;
+  st.terms.build = pair_loop_build_from_string(o.pair_loop);
+  st.guard.max_density_deviation = o.max_density_deviation;
+  st.guard.dt_floor = o.dt_floor;
+  st.guard.dim = dim;
+
+  if (!from_input) {
+    SceneSpec spec;
+    spec.dim = dim;
+    spec.dp = o.dp;
+    for (const auto& b : o.fluid_blocks) spec.fluid_blocks.push_back(box_option(b, dim, "--fluid-block"));
+    for (const auto& b : o.boundary_tanks) spec.boundary_tanks.push_back(box_option(b, dim, "--boundary-tank"));
+    for (const auto& b : o.boundary_plates) spec.boundary_plates.push_back(box_option(b, dim, "--boundary-plate"));
+    for (const auto& m : o.plate_motions) {
+      const auto v = numbers(m, "--plate-motion");
+      if (v.size() != 8 || v[0] < 0 || v[0] != std::floor(v[0]) || v[7] < 0)
+        throw InputError("--plate-motion: '" + m + "' needs \"index vx vy vz ax ay az f\" (index >= 0, f >= 0)");
+      PlateMotion pm;
+      pm.plate = int(v[0]);
+      pm.motion.velocity = {v[1], v[2], dim == 3 ? v[3] : 0.0};
+      pm.motion.amplitude = {v[4], v[5], dim == 3 ? v[6] : 0.0};
+      pm.motion.frequency = v[7];
+      spec.plate_motions.push_back(pm);
+    }
+    spec.wall_layers = o.wall_layers;
+    spec.velocity = vector_option(o.velocity, dim, "--velocity");
+    spec.drop_height = o.drop_height;
+    spec.hydrostatic = o.hydrostatic;
+    spec.temperature = units::celsius_to_kelvin(o.temperature_C);
+    s.particles = build_scene(spec, h, st.eos, st.gravity, st.motions);
+  }
+
+  if (!o.domain.empty()) {
+    st.guard.domain = box_option(o.domain, dim, "--domain");
+  } else {
+    const Box tight = bounding_box(s.particles, dim, 0.0);
+    double extent = 0.0;
+    for (int a = 0; a < dim; ++a) extent = std::max(extent, tight.hi[a] - tight.lo[a]);
+    st.guard.domain = bounding_box(s.particles, dim, o.domain_margin * extent + 4.0 * h);
+  }
+  if (dim == 2) {
+    st.guard.domain.lo[2] = st.guard.domain.hi[2] = 0.0;
+  }
+  // One material for every particle until the heat issue makes them depend on the phase.
+  std::fill(s.particles.rho_ref.begin(), s.particles.rho_ref.end(), st.eos.rho_ref);
+  std::fill(s.particles.nu.begin(), s.particles.nu.end(), o.viscosity);
+  return s;
+}
+
+}  // namespace solidus::sph
