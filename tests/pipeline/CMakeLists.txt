@@ -9,6 +9,10 @@ add_test(NAME Docs.ToolReferenceMatchesHelp
          COMMAND bash ${PROJECT_SOURCE_DIR}/pipelines/tool-docs.sh --check)
 set_tests_properties(Docs.ToolReferenceMatchesHelp PROPERTIES LABELS pipeline
                      ENVIRONMENT "SOLIDUS_BIN=${PROJECT_BINARY_DIR}/tools")
+# Every link of README.md and docs/ names a file that exists and, after #, one of its headings.
+add_test(NAME Docs.LinksResolve
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/pipelines/doc-links.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(Docs.LinksResolve PROPERTIES LABELS pipeline)
 # The default pipeline keeps a heat stage that stopped (a failed step, SIGTERM) as
 # heat.h5.stopped, and resume-heat finishes it equal to an uninterrupted run.
 add_test(NAME Pipeline.MakeKeepsAStoppedStageForResume
