@@ -21,40 +21,45 @@ RUNS ?= $(TOP)/runs
 # assignment's line its leading spaces would end up in $(PY)).
 PY   := /usr/bin/python3
 DAM  := $(TOP)/cases/dam-break
-# What every dam-break script imports: the reference data, the front's and the column height's
-# readers, and the checkpoint reader and atomic writer they share with the other cases.
-DAM_COMMON := $(DAM)/experiments.py $(DAM)/front_vs_resolution.py $(DAM)/column_height.py \
-              $(TOP)/cases/checkpoint_input.py $(BIN)/solidus-sph/solidus-sph
+# The studies are modules of one package: $(STUDY).<module> runs one.
+STUDIES := $(TOP)/pipelines/solidus_studies
+STUDY := PYTHONPATH=$(TOP)/pipelines $(PY) -m solidus_studies
+# What every dam-break study imports: the reference data, the front's and the column height's
+# measures, the shared options, and the checkpoint reader and atomic writer of every study.
+DAM_READERS := $(addprefix $(STUDIES)/,__init__.py checkpoint_input.py study_options.py \
+                 dam_break_experiments.py dam_break_front.py dam_break_column_height.py)
+DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
 .PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
 
 dam-break: $(FIG)/dam_break_front.png
-$(FIG)/dam_break_front.png: $(DAM_COMMON) $(DAM)/dam-break-2d.ini
-	$(PY) $(DAM)/front_vs_resolution.py --tool $(BIN)/solidus-sph/solidus-sph \
+$(FIG)/dam_break_front.png: $(STUDIES)/dam_break_resolution.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini
+	$(STUDY).dam_break_resolution --tool $(BIN)/solidus-sph/solidus-sph \
 	  --out $(RUNS)/dam-break --figures $(FIG)
 
 dam-break-3d: $(FIG)/dam_break_3d_front.png
-$(FIG)/dam_break_3d_front.png: $(DAM_COMMON) $(DAM)/dam-break-3d.ini
-	$(PY) $(DAM)/front_vs_resolution.py --tool $(BIN)/solidus-sph/solidus-sph \
+$(FIG)/dam_break_3d_front.png: $(STUDIES)/dam_break_resolution.py $(DAM_COMMON) $(DAM)/dam-break-3d.ini
+	$(STUDY).dam_break_resolution --tool $(BIN)/solidus-sph/solidus-sph \
 	  --out $(RUNS)/dam-break --figures $(FIG) --dimension 3 --cells 20 40 --threads 2
 
 dam-break-gate: $(FIG)/dam_break_gate.csv
-$(FIG)/dam_break_gate.csv: $(DAM)/gate_exploration.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini
-	$(PY) $(DAM)/gate_exploration.py --tool $(BIN)/solidus-sph/solidus-sph \
+$(FIG)/dam_break_gate.csv: $(STUDIES)/dam_break_gate.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini
+	$(STUDY).dam_break_gate --tool $(BIN)/solidus-sph/solidus-sph \
 	  --out $(RUNS)/dam-break --figures $(FIG)
 
 dam-break-pysph: $(FIG)/dam_break_pysph.png
-# pysph_cross_check.py reads solidus-sph's particles with the benchmark's reader.
-$(FIG)/dam_break_pysph.png: $(DAM)/cross_check.py $(DAM)/pysph_cross_check.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini \
-                            $(TOP)/pipelines/benchmarks/pysph_dam_break.py
-	$(PY) $(DAM)/cross_check.py --tool $(BIN)/solidus-sph/solidus-sph \
+# pysph_dam_break_2d reads solidus-sph's particles with the benchmark's reader.
+$(FIG)/dam_break_pysph.png: $(addprefix $(STUDIES)/,dam_break_pysph.py pysph_dam_break_2d.py benchmark_pysph_dam_break.py) \
+                            $(DAM_COMMON) $(DAM)/dam-break-2d.ini
+	$(STUDY).dam_break_pysph --tool $(BIN)/solidus-sph/solidus-sph \
 	  --out $(RUNS)/dam-break --figures $(FIG)
 
 # The chart also plots the resolution sweep's errors (dam_break_resolution.csv, made by dam-break).
 dam-break-sensitivity: $(FIG)/dam_break_sensitivity.png
-$(FIG)/dam_break_sensitivity.png: $(DAM)/sensitivity.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini $(FIG)/dam_break_resolution.csv
-	$(PY) $(DAM)/sensitivity.py --tool $(BIN)/solidus-sph/solidus-sph \
+$(FIG)/dam_break_sensitivity.png: $(STUDIES)/dam_break_sensitivity.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini \
+                                  $(FIG)/dam_break_resolution.csv
+	$(STUDY).dam_break_sensitivity --tool $(BIN)/solidus-sph/solidus-sph \
 	  --out $(RUNS)/dam-break --figures $(FIG)
 
 # Compares solidus-sph's sweep (dam_break_front.csv, made by dam-break) with interFoam's fronts.
@@ -63,13 +68,14 @@ $(FIG)/dam_break_sensitivity.png: $(DAM)/sensitivity.py $(DAM_COMMON) $(DAM)/dam
 # VolumeOfFluidSolution compares with it and fails on a coarser one.
 OPENFOAM_CELLS ?= 20 40 80
 dam-break-openfoam: $(FIG)/dam_break_openfoam.png
-$(FIG)/dam_break_openfoam.png: $(DAM)/openfoam_cross_check.py $(DAM)/experiments.py $(DAM)/front_vs_resolution.py \
-                               $(DAM)/column_height.py $(TOP)/cases/checkpoint_input.py $(FIG)/dam_break_front.png
-	$(PY) $(DAM)/openfoam_cross_check.py --out $(RUNS)/openfoam --figures $(FIG) --cells $(OPENFOAM_CELLS)
+$(FIG)/dam_break_openfoam.png: $(STUDIES)/dam_break_openfoam.py $(STUDIES)/interfoam.py $(DAM_READERS) \
+                               $(FIG)/dam_break_front.png
+	$(STUDY).dam_break_openfoam --out $(RUNS)/openfoam --figures $(FIG) --cells $(OPENFOAM_CELLS)
 
 heating: $(FIG)/heating_gleeble_c45.png
-$(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 $(TOP)/cases/gleeble-c45/plot.py $(TOP)/cases/checkpoint_input.py
-	$(PY) $(TOP)/cases/gleeble-c45/plot.py $< $@
+$(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 \
+                                $(addprefix $(STUDIES)/,__init__.py gleeble_c45_chart.py checkpoint_input.py)
+	$(STUDY).gleeble_c45_chart $< $@
 
 # The Gleeble pipeline decides whether heat.h5 is out of date (its mesh, parameters, material,
 # tool): FORCE makes this rule ask it every time, and make then re-reads heat.h5's time, so the

@@ -20,7 +20,7 @@ PACKAGES=(
 
 if [ "${1:-}" = "--benchmarks" ]; then
   PACKAGES+=(python3-pysph python3-scipy)  # pipelines/benchmarks/pysph_vs_solidus.sh
-  PACKAGES+=(openfoam)  # interFoam: cases/dam-break/openfoam_cross_check.py, tests/sph/openfoam_standing_wave.py
+  PACKAGES+=(openfoam)  # interFoam: solidus_studies.dam_break_openfoam, solidus_studies.standing_wave_openfoam
 fi
 
 missing=()

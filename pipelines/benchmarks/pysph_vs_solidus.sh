@@ -27,7 +27,6 @@
 set -euo pipefail
 
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-here="$top/pipelines/benchmarks"
 sizes="0.005:100 0.0027:25"
 config="$top/cases/dam-break/dam-break-3d.ini"
 threads="1 2"
@@ -36,6 +35,9 @@ out="$top/runs/benchmarks/pysph-vs-solidus"
 solidus_sph="$top/build/tools/solidus-sph/solidus-sph"
 pysph_only=0
 python=/usr/bin/python3   # Debian's interpreter: python3-pysph is installed for it
+# The Python side (the scene's settings, PySPH's run, the CSV rows, the table) is the studies'
+# package: `"$python" -m solidus_studies.<module>`.
+export PYTHONPATH="$top/pipelines${PYTHONPATH:+:$PYTHONPATH}"
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -78,7 +80,7 @@ else
   mkdir -p "$out"
   cp "$config" "$out/scene.ini"
   config="$out/scene.ini"
-  settings=$("$python" "$here/case_scene.py" "$config") || exit 2
+  settings=$("$python" -m solidus_studies.benchmark_case_scene "$config") || exit 2
   eval "$settings"
   if [ "$pysph_only" = 1 ] && [ "$scene_is_column_in_tank" != 1 ]; then
     echo "pysph_vs_solidus.sh: --pysph-only builds one column at the origin of a tank as deep; $config describes another scene" >&2
@@ -128,7 +130,7 @@ run_solidus() {
   cpu_n=$(awk '{print $1 + $2}' "$log.cpu")
   cpu_1=$(awk '{print $1 + $2}' "$log.1step.cpu")
   # Its closing line: "<n> steps to t = <t> s in <wall> s: <p> particle-steps/s, <q> pairs/s, <m> neighbours"
-  "$python" "$here/solidus_run_row.py" --log "$log" --checkpoint "$h5" --scene "$scene" \
+  "$python" -m solidus_studies.benchmark_solidus_row --log "$log" --checkpoint "$h5" --scene "$scene" \
     --threads "$t" --repeat "$r" --load "$l" --cpu-s "$cpu_n" --cpu-1step-s "$cpu_1" >> "$tmp_csv"
 }
 
@@ -143,7 +145,7 @@ run_pysph() {
               --disable-output -q
               -d "$out/$scene/pysph-output" --result-json "$json")
   [ -n "$from" ] && args+=(--from-checkpoint "$from")
-  OMP_NUM_THREADS=$t "$python" "$here/pysph_dam_break.py" "${args[@]}" \
+  OMP_NUM_THREADS=$t "$python" -m solidus_studies.benchmark_pysph_dam_break "${args[@]}" \
     > "${json%.json}.log" 2>&1 || { echo "PySPH failed, see ${json%.json}.log" >&2; tail -5 "${json%.json}.log" >&2; exit 1; }
   "$python" - "$json" "$scene" "$r" "$l" >> "$tmp_csv" <<'EOF'
 import json, sys
@@ -176,7 +178,7 @@ for size in $sizes; do
   done
 done
 mv "$tmp_csv" "$csv"
-"$python" "$here/pysph_vs_solidus_table.py" "$csv" > "$out/table.md.tmp"
+"$python" -m solidus_studies.benchmark_table "$csv" > "$out/table.md.tmp"
 mv "$out/table.md.tmp" "$out/table.md"
 echo "pysph_vs_solidus: wrote $csv and $out/table.md" >&2
 cat "$out/table.md"

@@ -15,7 +15,7 @@ add_executable(test_sph
 target_include_directories(test_sph PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(test_sph PRIVATE solidus_sph GTest::gtest_main)
 # SOLIDUS_FIGURES_DIR: the committed figures' numbers, of which the dam-break test reads the
-# interFoam front (cases/dam-break/openfoam_cross_check.py writes it).
+# interFoam front (pipelines/solidus_studies/dam_break_openfoam.py writes it).
 target_compile_definitions(test_sph PRIVATE SOLIDUS_SPH_EXE="$<TARGET_FILE:solidus-sph>"
                            SOLIDUS_FIGURES_DIR="${PROJECT_SOURCE_DIR}/docs/figures")
 add_dependencies(test_sph solidus-sph)

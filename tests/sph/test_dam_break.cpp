@@ -1,23 +1,23 @@
 // 2D dam break (column a x 2a, a = 0.1 m, dp = a/40): the surge front against Martin & Moyce
-// (1952) and Koshizuka & Oka (1996) (cases/dam-break/experiments.py), for T = t sqrt(2 g / a) >= 1,
-// and against the analytic bound of inviscid shallow water (Ritter 1892: the front of a dam
-// break on a dry bed cannot outrun x = a + 2 sqrt(g H0) t, i.e. Z = 1 + 2T).
+// (1952) and Koshizuka & Oka (1996) (pipelines/solidus_studies/dam_break_experiments.py), for
+// T = t sqrt(2 g / a) >= 1, and against the analytic bound of inviscid shallow water (Ritter
+// 1892: the front of a dam break on a dry bed cannot outrun x = a + 2 sqrt(g H0) t, i.e. Z = 1 + 2T).
 //
 // NOT MET: the issue asks for the front within 5 % of the experiments for T >= 1. At this
 // resolution the SPH front leads Martin & Moyce by +14 % at T = 1.19 falling to +4..7 % for
 // T >= 2.3, and Koshizuka & Oka by up to +16 % (the two experiments cross: Koshizuka & Oka's
 // front is ahead of Martin & Moyce's by up to 7 % for T < 1.6 and behind it by up to 9 % for
-// T = 2.3-3.1, cases/dam-break/experiments.py). The lead grows with resolution and converges
+// T = 2.3-3.1, solidus_studies/dam_break_experiments.py). The lead grows with resolution and converges
 // (mean error against Martin & Moyce 4.3, 7.7, 9.2, 10.0, 11.3 % at a/20, a/40, a/60, a/80,
 // a/120): the resolved inviscid flow leads the experiments, whose gate was not removed instantly.
 // PySPH's WCSPH scheme on the same particles leads them by 1.4-2.1 points
-// more (a/40, a/80: cases/dam-break/cross_check.py); docs/sph.md has the figures. The strict
+// more (a/40, a/80: solidus_studies/dam_break_pysph.py); docs/sph.md has the figures. The strict
 // comparison is kept below, disabled (run it with --gtest_also_run_disabled_tests), rather than
 // loosened until it passes.
 //
 // What the experiments leave open, an independent solution of the same equations settles: a
 // finite-volume Navier-Stokes solver with a volume of fluid (OpenFOAM's interFoam, slip walls,
-// no gate: cases/dam-break/openfoam_cross_check.py) leads Martin & Moyce by 12.7-12.8 % on
+// no gate: solidus_studies/dam_break_openfoam.py) leads Martin & Moyce by 12.7-12.8 % on
 // average at a/20, a/40 and a/80 alike. The enabled test below holds the default resolution to
 // within 5 % of that converged front.
 #include <gtest/gtest.h>

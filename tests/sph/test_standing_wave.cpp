@@ -12,8 +12,8 @@
 // that have rearranged at rest for 1 s instead of the lattice; nearly the same at half the dp
 // (6.2 %) and in a tank twice as long (5.7 %); more at a smaller amplitude (8.6 % at A = 1 dp,
 // 4.9 % at 4 dp). PySPH's WCSPH scheme on the same particles gives 8.1 %
-// (tests/sph/pysph_standing_wave.py): the model's error, not this code's. A grid solver (OpenFOAM's
-// interFoam, tests/sph/openfoam_standing_wave.py) meets the theory within 0.15 % in the same
+// (pipelines/solidus_studies/standing_wave_pysph.py): the model's error, not this code's. A grid
+// solver (OpenFOAM's interFoam, solidus_studies/standing_wave_openfoam.py) meets the theory within 0.15 % in the same
 // tank with the same measure, so the reference and the measure are sound. The damping is
 // 1.2-8 times 2 nu_art k^2 with Monaghan's nu_art = alpha c0 h / 8. SphShearStiffness, below,
 // measures one cause: the particles resist shear. docs/sph.md, "Standing wave", has the figures.

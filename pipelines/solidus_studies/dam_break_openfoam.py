@@ -1,9 +1,8 @@
-#!/usr/bin/python3
 """The 2D dam break by a finite-volume Navier-Stokes solver with a volume of fluid (OpenFOAM's
 interFoam, Debian's openfoam 1912): an independent method's surge front and column height, for
 docs/sph.md.
 
-    /usr/bin/python3 cases/dam-break/openfoam_cross_check.py --out runs/openfoam \
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.dam_break_openfoam --out runs/openfoam \
         --figures docs/figures [--cells 20 40 80] [--walls slip noSlip] [--plot-only]
 
 Why: the SPH front leads Martin & Moyce by more as the resolution grows (docs/sph.md). Is that
@@ -20,8 +19,8 @@ largest x at which the water fraction crosses 0.5 along any row of cells (linear
 centres); the column height H is read 5-10 mm from the left wall (solidus-sph reads its
 column 2-4 dp = 5-10 mm from the wall at a/40) as the top of the water connected to the floor
 (where the fraction first falls through 0.5 going up), and H_water as all the water above that
-spot (the fraction summed over the cells), each averaged over the cell columns there. Writes <figures>/dam_break_openfoam.csv (the
-errors, one row per run), <figures>/dam_break_openfoam_front.csv (T, Z, H of each run) and
+spot (the fraction summed over the cells), each averaged over the cell columns there. Writes
+<figures>/dam_break_openfoam.csv (the errors, one row per run), <figures>/dam_break_openfoam_front.csv (T, Z, H of each run) and
 <figures>/dam_break_openfoam.png (the fronts, the experiments, and solidus-sph's a/40 and a/120
 fronts), and <figures>/dam_break_openfoam_vs_sph.csv (each solidus-sph front of the resolution
 sweep, <figures>/dam_break_front.csv, against the finest grid of each wall condition, T = 1-3.4)
@@ -30,160 +29,20 @@ distance from the wall (--height-bands), and the front of any other solidus-sph 
 against the finest grids (--sph-checkpoints).
 """
 import argparse
-import csv
 import os
-import re
 import shutil
-import subprocess
-import sys
-import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from checkpoint_input import atomic  # noqa: E402
-from experiments import A, G, KO, MM, MM_EARLY, MM_HEIGHT, compared  # noqa: E402
-from front_vs_resolution import errors, front_speed, positive_int  # noqa: E402
-from column_height import fluid_snapshots, height_errors  # noqa: E402
+from .checkpoint_input import csv_file, pyplot, save_chart, write_table
+from .dam_break_column_height import height_errors
+from .dam_break_experiments import A, G, KO, MM, MM_EARLY, MM_HEIGHT, compared
+from .dam_break_front import errors, front_curve, front_speed
+from .interfoam import read_alpha, run, write, write_case, write_times
+from .study_options import parse_bands, positive_int
 
 LENGTH, HEIGHT = 5 * A, 3 * A  # tank, m
 END_TIME, WRITE_INTERVAL = 0.35, 0.005  # s
-
-HEADER = """FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       {cls};
-    location    "{loc}";
-    object      {obj};
-}}
-"""
-
-
-def write(case, path, cls, body):
-    loc, obj = os.path.split(path)
-    full = os.path.join(case, path)
-    os.makedirs(os.path.dirname(full), exist_ok=True)
-    with open(full, "w") as f:
-        f.write(HEADER.format(cls=cls, loc=loc, obj=obj) + body)
-
-
-def write_case(case, length, height, dx, walls, max_courant, end_time, write_interval, sigma=0.07,
-               max_dt=1.0, alpha="uniform 0"):
-    """An interFoam case of a 2D tank length x height [m], open at the top, in square cells of
-    dx [m]: mesh, schemes, solvers, water and air (surface tension sigma [N/m]), gravity, the
-    fields at rest, the water fraction given by `alpha` (an OpenFOAM internalField: "uniform 0",
-    or a nonuniform List<scalar> in blockMesh's cell order, x fastest). Returns the cells along x
-    and y."""
-    shutil.rmtree(case, ignore_errors=True)
-    nx, ny = round(length / dx), round(height / dx)
-    write(case, "system/blockMeshDict", "dictionary", f"""
-convertToMeters 1;
-vertices ( (0 0 0) ({length} 0 0) ({length} {height} 0) (0 {height} 0)
-           (0 0 {dx}) ({length} 0 {dx}) ({length} {height} {dx}) (0 {height} {dx}) );
-blocks ( hex (0 1 2 3 4 5 6 7) ({nx} {ny} 1) simpleGrading (1 1 1) );
-boundary
-(
-    walls {{ type wall; faces ( (0 4 7 3) (2 6 5 1) (1 5 4 0) ); }}
-    atmosphere {{ type patch; faces ( (3 7 6 2) ); }}
-    frontAndBack {{ type empty; faces ( (0 3 2 1) (4 5 6 7) ); }}
-);
-""")
-    write(case, "system/controlDict", "dictionary", f"""
-application     interFoam;
-startFrom       startTime;
-startTime       0;
-stopAt          endTime;
-endTime         {end_time};
-deltaT          1e-5;
-writeControl    adjustableRunTime;
-writeInterval   {write_interval};
-purgeWrite      0;
-writeFormat     ascii;
-writePrecision  8;
-writeCompression off;
-timeFormat      general;
-timePrecision   6;
-runTimeModifiable no;
-adjustTimeStep  yes;
-maxCo           {max_courant};
-maxAlphaCo      {max_courant};
-maxDeltaT       {max_dt};
-""")
-    write(case, "system/fvSchemes", "dictionary", """
-ddtSchemes { default Euler; }
-gradSchemes { default Gauss linear; }
-divSchemes
-{
-    div(rhoPhi,U)  Gauss linearUpwind grad(U);
-    div(phi,alpha) Gauss vanLeer;
-    div(phirb,alpha) Gauss linear;
-    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;
-}
-laplacianSchemes { default Gauss linear corrected; }
-interpolationSchemes { default linear; }
-snGradSchemes { default corrected; }
-""")
-    write(case, "system/fvSolution", "dictionary", """
-solvers
-{
-    "alpha.water.*"
-    {
-        nAlphaCorr 2; nAlphaSubCycles 1; cAlpha 1;
-        MULESCorr yes; nLimiterIter 3;
-        solver smoothSolver; smoother symGaussSeidel; tolerance 1e-8; relTol 0;
-    }
-    "pcorr.*" { solver PCG; preconditioner DIC; tolerance 1e-5; relTol 0; }
-    p_rgh { solver PCG; preconditioner DIC; tolerance 1e-7; relTol 0.05; }
-    p_rghFinal { $p_rgh; relTol 0; }
-    "(U|UFinal)" { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-7; relTol 0; }
-}
-PIMPLE { momentumPredictor no; nOuterCorrectors 1; nCorrectors 3; nNonOrthogonalCorrectors 0; }
-relaxationFactors { equations { ".*" 1; } }
-""")
-    write(case, "constant/transportProperties", "dictionary", f"""
-phases (water air);
-water {{ transportModel Newtonian; nu 1e-06; rho 1000; }}
-air {{ transportModel Newtonian; nu 1.48e-05; rho 1; }}
-sigma {sigma};
-""")
-    write(case, "constant/turbulenceProperties", "dictionary", "simulationType laminar;\n")
-    write(case, "constant/g", "uniformDimensionedVectorField",
-          f"dimensions [0 1 -2 0 0 0 0];\nvalue (0 {-G} 0);\n")
-    wall_u = "type noSlip;" if walls == "noSlip" else "type slip;"
-    write(case, "0/U", "volVectorField", f"""
-dimensions [0 1 -1 0 0 0 0];
-internalField uniform (0 0 0);
-boundaryField
-{{
-    walls {{ {wall_u} }}
-    atmosphere {{ type pressureInletOutletVelocity; value uniform (0 0 0); }}
-    frontAndBack {{ type empty; }}
-}}
-""")
-    write(case, "0/p_rgh", "volScalarField", """
-dimensions [1 -1 -2 0 0 0 0];
-internalField uniform 0;
-boundaryField
-{
-    walls { type fixedFluxPressure; value uniform 0; }
-    atmosphere { type totalPressure; p0 uniform 0; }
-    frontAndBack { type empty; }
-}
-""")
-    write(case, "0/alpha.water", "volScalarField", f"""
-dimensions [0 0 0 0 0 0 0];
-internalField {alpha};
-boundaryField
-{{
-    walls {{ type zeroGradient; }}
-    atmosphere {{ type inletOutlet; inletValue uniform 0; value uniform 0; }}
-    frontAndBack {{ type empty; }}
-}}
-""")
-    return nx, ny
-
 
 def write_dam_break(case, cells, walls, max_courant):
     """The dam break: the tank, and a setFieldsDict that fills the column x < a, y < 2a."""
@@ -193,40 +52,6 @@ defaultFieldValues ( volScalarFieldValue alpha.water 0 );
 regions ( boxToCell {{ box (0 0 -1) ({A} {2 * A} 1); fieldValues ( volScalarFieldValue alpha.water 1 ); }} );
 """)
     return nx, ny
-
-
-def run(case):
-    """blockMesh, setFields (where the case has a setFieldsDict), interFoam on one core; returns
-    interFoam's wall time [s]."""
-    # Debian's OpenFOAM finds its etc/controlDict through WM_PROJECT_DIR, which its etc/bashrc
-    # would set; the binaries need nothing else from that script.
-    env = dict(os.environ, WM_PROJECT_DIR=os.environ.get("WM_PROJECT_DIR", "/usr/share/openfoam"))
-
-    def call(tool):
-        log_path = os.path.join(case, f"log.{tool}")
-        with open(log_path, "w") as log:
-            if subprocess.run([tool], cwd=case, stdout=log, stderr=subprocess.STDOUT, env=env).returncode != 0:
-                raise SystemExit(f"{tool} failed in {case}: see {log_path}")
-    call("blockMesh")
-    if os.path.exists(os.path.join(case, "system", "setFieldsDict")):
-        call("setFields")
-    start = time.monotonic()
-    call("interFoam")
-    return time.monotonic() - start
-
-
-def read_alpha(path, nx, ny):
-    """The water fraction of every cell as an (ny, nx) array: blockMesh numbers the cells of one
-    block x fastest, then y."""
-    text = open(path).read()
-    m = re.search(r"internalField\s+nonuniform\s+List<scalar>\s*(\d+)\s*\((.*?)\)\s*;", text, re.S)
-    if m is None:  # a uniform field (the first write, before the column has moved, cannot be)
-        m = re.search(r"internalField\s+uniform\s+(\S+);", text)
-        return np.full((ny, nx), float(m.group(1)))
-    values = np.array(m.group(2).split(), dtype=float)
-    if values.size != nx * ny:
-        raise SystemExit(f"{path}: expected {nx * ny} cell values, found {values.size}")
-    return values.reshape(ny, nx)
 
 
 def front_x(alpha, dx):
@@ -262,11 +87,6 @@ def column_height(alpha, dx, band=(5.0, 10.0)):
         tops.append(0.0 if j == 0 else (j - 0.5) * dx + (dx * (col[j - 1] - 0.5) / (col[j - 1] - col[j])
                                                              if j < col.size else 0.5 * dx))
     return float(np.mean(tops)), float(alpha[:, band].sum(axis=0).mean() * dx)
-
-
-def write_times(case):
-    """The case's time folders after t = 0, in order (OpenFOAM names them by their time)."""
-    return sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.e+-]+", d) and float(d) > 0), key=float)
 
 
 def results(case, nx, ny, bands):
@@ -317,12 +137,7 @@ def main():
     ap.add_argument("--plot-only", action="store_true",
                     help="do not run OpenFOAM: read the cases already under --out")
     args = ap.parse_args()
-    try:
-        bands = [tuple(float(v) for v in b.split(":")) for b in args.height_bands]
-        if any(len(b) != 2 or b[0] >= b[1] for b in bands):
-            raise ValueError
-    except ValueError:
-        raise SystemExit(f"--height-bands {' '.join(args.height_bands)}: expected from:to pairs in mm, from < to")
+    bands = parse_bands(args.height_bands, "--height-bands", "mm")
     if not args.max_courant > 0:
         raise SystemExit(f"--max-courant {args.max_courant:g}: expected a Courant number > 0")
     for tool in ("blockMesh", "setFields", "interFoam"):
@@ -375,14 +190,9 @@ def main():
             curves.append((walls, cells, T, Z, tau, H, H_water))
             print({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in rows[-1].items()}, flush=True)
 
-    # Results through a temporary file and a rename (checkpoint_input.atomic): never half written.
-    with atomic(os.path.join(args.figures, "dam_break_openfoam.csv")) as tmp, open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
-    with atomic(os.path.join(args.figures, "dam_break_openfoam_front.csv")) as tmp, open(tmp, "w", newline="") as f:
-        w = csv.writer(f)
+    # Results through a temporary file and a rename (checkpoint_input): never half written.
+    write_table(os.path.join(args.figures, "dam_break_openfoam.csv"), rows)
+    with csv_file(os.path.join(args.figures, "dam_break_openfoam_front.csv")) as w:
         w.writerow(["walls", "cells_per_a", "T", "Z", "tau", "H", "H_water"])
         for walls, cells, T, Z, tau, H, H_water in curves:
             for row in zip(T, Z, tau, H, H_water):
@@ -394,9 +204,7 @@ def main():
     sph = os.path.join(args.figures, "dam_break_front.csv")
     if os.path.exists(sph):
         d = np.genfromtxt(sph, delimiter=",", names=True)
-        with atomic(os.path.join(args.figures, "dam_break_openfoam_vs_sph.csv")) as tmp, \
-                open(tmp, "w", newline="") as f:
-            w = csv.writer(f)
+        with csv_file(os.path.join(args.figures, "dam_break_openfoam_vs_sph.csv")) as w:
             w.writerow(["sph_cells_per_a", "openfoam_walls", "openfoam_cells_per_a", "mean_difference",
                         "mean_abs_difference", "max_abs_difference"])
             for cells in np.unique(d["cells_per_a"]).astype(int):
@@ -405,15 +213,9 @@ def main():
                     w.writerow([cells, walls, of_cells, f"{np.mean(diff):.4f}", f"{np.mean(np.abs(diff)):.4f}",
                                 f"{np.max(np.abs(diff)):.4f}"])
     for path in args.sph_checkpoints:
-        T, Z = [], []
-        for t, x, _ in fluid_snapshots(path):
-            T.append(t * T_scale)
-            Z.append(x.max() / A)
-        list(against_finest(np.array(T), np.array(Z), finest, path))
+        list(against_finest(*front_curve(path), finest, path))
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     for walls, cells, T, Z, *_ in curves:
         ax.plot(T, Z, ls="-" if walls == "slip" else "--", label=f"interFoam, {walls} walls, a/{cells}")
@@ -430,8 +232,7 @@ def main():
     ax.set_title("2D dam break: a volume-of-fluid solver's front")
     ax.legend(fontsize=7); ax.grid(alpha=0.3)
     fig.tight_layout()
-    with atomic(os.path.join(args.figures, "dam_break_openfoam.png")) as tmp:
-        fig.savefig(tmp, dpi=120)
+    save_chart(fig, os.path.join(args.figures, "dam_break_openfoam.png"))
 
 
 if __name__ == "__main__":

@@ -1,10 +1,9 @@
-#!/usr/bin/python3
 """Turns the runs of pysph_vs_solidus.sh (one CSV row per timed run) into the markdown table
 of docs/performance.md, "PySPH comparison": for each code, scene size and thread count the
 best of the repeats (the least disturbed by other work on the machine), both throughputs and
 the ratio solidus-sph / PySPH, by wall time and by CPU time.
 
-    pysph_vs_solidus_table.py runs.csv > table.md
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.benchmark_table runs.csv > table.md
 
 Throughputs, from the columns of the CSV:
   particle-steps/s       = n_total * steps / wall_s      (fluid + boundary particles)

@@ -1,39 +1,41 @@
-#!/usr/bin/python3
 """The 2D dam break run by solidus-sph and by PySPH on the same particles: surge front and
-residual column height against Martin & Moyce (1952) (their data: experiments.py).
+residual column height against Martin & Moyce (1952) (their data: dam_break_experiments).
 
 A code-to-code cross-check (docs/sph.md): it tells whether solidus-sph's lead over the
 experiment is its own or shared by another implementation of the same model; it is not a
 check of either against the experiment.
 
-  /usr/bin/python3 cases/dam-break/cross_check.py --tool build/tools/solidus-sph/solidus-sph \
-      --out runs/dam-break --figures docs/figures [--cells 40 80] [--threads 2]
+  PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.dam_break_pysph \
+      --tool build/tools/solidus-sph/solidus-sph --out runs/dam-break --figures docs/figures \
+      [--cells 40 80] [--threads 2]
 
 For each resolution a/cells: solidus-sph runs cases/dam-break/dam-break-2d.ini with --dp a/cells
 to t = 0.35 s (tau = t sqrt(g/a) = 3.46, the last column-height point; the front reaches the end
 wall at T = t sqrt(2g/a) = 3.8, the wave reflected there does not come back to the column
-before t = 0.35 s); pysph_cross_check.py runs PySPH's WCSPH scheme on the first snapshot of
+before t = 0.35 s); pysph_dam_break_2d runs PySPH's WCSPH scheme on the first snapshot of
 that run. Writes <figures>/dam_break_pysph.csv (per code and resolution: the errors against
 Martin & Moyce) and <figures>/dam_break_pysph.png (front and column height against time).
-The column height of both codes is column_height.column_top.
+The column height of both codes is dam_break_column_height.column_top.
 """
-import csv, os, subprocess, sys
+import os
+import subprocess
+import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from checkpoint_input import atomic, fail, run_tool  # noqa: E402
-try:
-    import h5py  # noqa: F401 (column_height.fluid_snapshots reads the checkpoints with it)
-    import pysph  # noqa: F401 (pysph_cross_check.py, run below, needs it)
-except ImportError as e:
-    sys.exit(f"cross_check.py: {e}: run it with Debian's /usr/bin/python3, python3-h5py and python3-pysph "
-             "(pipelines/setup-debian.sh --benchmarks installs it)")
+from . import case_file
+from .checkpoint_input import fail, fluid_snapshots, pyplot, run_tool, save_chart, write_table
+from .dam_break_column_height import column_top, height_errors
+from .dam_break_experiments import A, G, MM, MM_HEIGHT
+from .dam_break_front import errors as front_errors
+from .study_options import positive_int, study_arguments, threads
 
-from column_height import column_top, fluid_snapshots, height_errors  # noqa: E402
-from experiments import A, G, MM, MM_HEIGHT  # noqa: E402
-from front_vs_resolution import errors as front_errors, positive_int, study_arguments, threads  # noqa: E402
+try:
+    import h5py  # noqa: F401 (checkpoint_input.fluid_snapshots reads the checkpoints with it)
+    import pysph  # noqa: F401 (pysph_dam_break_2d, run below, needs it)
+except ImportError as e:
+    sys.exit(f"dam_break_pysph: {e}: run it with Debian's /usr/bin/python3, python3-h5py and python3-pysph "
+             "(pipelines/setup-debian.sh --benchmarks installs it)")
 
 END_TIME = 0.35  # s
 
@@ -51,7 +53,7 @@ def pysph_series(path):
     try:
         d = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     except (OSError, ValueError) as e:
-        fail(f"{path}: not pysph_cross_check.py's CSV (t_s, front_m, height_m) ({e})")
+        fail(f"{path}: not pysph_dam_break_2d's CSV (t_s, front_m, height_m) ({e})")
     return d[:, 0], d[:, 1], d[:, 2]
 
 
@@ -70,8 +72,8 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     os.makedirs(args.figures, exist_ok=True)
-    here = os.path.dirname(os.path.abspath(__file__))
-    case = os.path.join(here, "dam-break-2d.ini")
+    case = case_file("dam-break", "dam-break-2d.ini")
+    # The PySPH run is a module of this package, found as this one was (same PYTHONPATH, same folder).
     env = dict(os.environ, OMP_WAIT_POLICY="passive", OMP_NUM_THREADS=str(args.threads))
     rows, curves = [], []
     for cells in args.cells:
@@ -81,7 +83,7 @@ def main():
                         "--snapshot-interval", "0.005", "--threads", str(args.threads), "--output", out, "-q"],
                  env=env)
         pysph_csv = os.path.join(args.out, f"cross-check-{cells}-pysph.csv")
-        run_tool([sys.executable, os.path.join(here, "pysph_cross_check.py"), "--openmp",
+        run_tool([sys.executable, "-m", f"{__package__}.pysph_dam_break_2d", "--openmp",
                         "--from-checkpoint", out, "--tf", repr(END_TIME), "--csv", pysph_csv,
                         "-d", os.path.join(args.out, f"cross-check-{cells}-pysph"), "--disable-output", "-q"],
                  env=env, stdout=subprocess.DEVNULL)
@@ -96,16 +98,9 @@ def main():
                          "height_max_abs_error_tau_ge_2": np.max(np.abs(eh[late]))})
             curves.append((code, cells, series, dp))
             print(rows[-1], flush=True)
-    path = os.path.join(args.figures, "dam_break_pysph.csv")
-    with atomic(path) as tmp, open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{v:.4f}" if isinstance(v, float) else v) for k, v in r.items()})
+    write_table(os.path.join(args.figures, "dam_break_pysph.csv"), rows, ".4f")
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4.2))
     for code, cells, (t, front, top), dp in curves:
         style = "-" if code == "solidus-sph" else "--"
@@ -122,8 +117,7 @@ def main():
         ax.legend(fontsize=8); ax.grid(alpha=0.3)
     fig.suptitle("2D dam break, same particles: solidus-sph and PySPH (WCSPH)")
     fig.tight_layout()
-    with atomic(os.path.join(args.figures, "dam_break_pysph.png")) as tmp:
-        fig.savefig(tmp, dpi=120)
+    save_chart(fig, os.path.join(args.figures, "dam_break_pysph.png"))
 
 
 if __name__ == "__main__":

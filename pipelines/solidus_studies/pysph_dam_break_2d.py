@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """PySPH's WCSPH scheme on solidus-sph's 2D dam break: surge front and residual column height.
 
 A code-to-code cross-check for docs/sph.md, not a check against the experiments: does
@@ -10,33 +9,29 @@ walls dynamic boundary particles too (continuity and equation of state, no momen
 differs: PySPH's WCSPH scheme always adds XSPH (eps = 0.5) to the fluid's motion, and its
 integrator is predict-evaluate-correct.
 
-    /usr/bin/python3 cases/dam-break/pysph_cross_check.py --openmp \
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.pysph_dam_break_2d --openmp \
         --from-checkpoint runs/dam-break-2d.h5 --tf 0.35 --csv runs/pysph-front.csv -d runs/pysph
 
+(dam_break_pysph runs it so, on each of its solidus-sph runs.)
+
 Writes --csv: t [s], front x [m] (the furthest fluid particle), column height y [m] (the
-top of the fluid 2-4 dp from the left wall that is connected to the floor: column_top), every --sample-interval of simulated
-time. The artificial viscosity is the scheme's --alpha (default 0.1, the case file's); give
+top of the fluid 2-4 dp from the left wall that is connected to the floor: column_top), every
+--sample-interval of simulated time. The artificial viscosity is the scheme's --alpha (default 0.1, the case file's); give
 --sound-speed and --alpha if the case file changes them.
 """
 
 import math
 import os
-import sys
 
 import numpy as np
 
 from pysph.base.kernels import WendlandQuintic
-from pysph.base.utils import get_particle_array_wcsph
 from pysph.solver.application import Application
 from pysph.sph.integrator import PECIntegrator
 from pysph.sph.scheme import WCSPHScheme
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..',
-                                'pipelines', 'benchmarks'))
-from pysph_dam_break import read_solidus_checkpoint  # noqa: E402
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from column_height import column_top  # noqa: E402
+from .benchmark_pysph_dam_break import one_smoothing_length, read_solidus_checkpoint, wcsph_arrays
+from .dam_break_column_height import column_top
 
 GRAVITY = 9.80665  # m/s^2, solidus-sph's default
 
@@ -60,12 +55,9 @@ class DamBreak2DCrossCheck(Application):
         o = self.options
         # 2D: masses per metre of depth (kg/m), as PySPH's 2D scheme takes them.
         self.source = read_solidus_checkpoint(o.from_checkpoint, dimension=2)
-        h = np.concatenate([self.source['fluid']['h'], self.source['boundary']['h']])
-        if h.max() > h.min() * (1 + 1e-12):
-            raise SystemExit('%s: smoothing_length varies; expected one h' % o.from_checkpoint)
+        self.h0 = one_smoothing_length(self.source, o.from_checkpoint)
         if np.abs(self.source['fluid']['z']).max() > 0.0:
             raise SystemExit('%s: not a 2D scene (z is not 0)' % o.from_checkpoint)
-        self.h0 = float(h[0])
         self.dp = math.sqrt(float(self.source['fluid']['m'][0]) / o.rho0)
         self.rows = []
         self.next_sample = 0.0
@@ -85,11 +77,7 @@ class DamBreak2DCrossCheck(Application):
             cfl=o.courant, n_damp=0, pfreq=10 ** 9)
 
     def create_particles(self):
-        arrays = []
-        for name in ('fluid', 'boundary'):
-            s = self.source[name]
-            arrays.append(get_particle_array_wcsph(name=name, x=s['x'], y=s['y'], z=s['z'],
-                                                   m=s['m'], rho=s['rho'], h=s['h']))
+        arrays = wcsph_arrays(self.source)
         self.scheme.setup_properties(arrays)
         return arrays
 

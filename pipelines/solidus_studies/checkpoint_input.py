@@ -1,4 +1,4 @@
-"""What the case scripts share to read their input and write their results, so that a user's
+"""What the studies share to read their input and write their results, so that a user's
 mistake gives one line naming the file and what was expected (exit status 1), not a Python
 traceback, and a result is never left half written:
 
@@ -6,11 +6,16 @@ traceback, and a result is never left half written:
   (schema "solidus-checkpoint", attribute stage = "sph", "heat", ...) holding a snapshot;
 - values(group, name, unit, path): a dataset's values after checking its 'unit' attribute
   (the tools check it on read too: a 2D mass is in kg/m, a 3D one in kg);
+- snapshots(f, path): each snapshot of a scene's run with its fluid species, in step order;
+  fluid_snapshots(path, ...): the fluid particles' positions (and other records) of each;
 - run_tool(command): a tool's run, its failure one line;
 - atomic(path): a temporary name beside path that is renamed onto it when the block ends
-  without an error.
+  without an error; csv_file(path) and write_table(path, rows): a CSV written so;
+- pyplot(): matplotlib's pyplot, drawing without a display; save_chart(fig, path): a chart
+  written atomically.
 """
 import contextlib
+import csv
 import os
 import subprocess
 import sys
@@ -68,6 +73,28 @@ def species(snapshot, name, path):
     return snapshot["particles"][name]
 
 
+def snapshots(f, path, name="fluid"):
+    """(snapshot group, its particle species `name`) of each snapshot of the open checkpoint
+    `f` (read from `path`), in step order."""
+    for step in sorted(f["data"].keys(), key=int):
+        g = f["data"][step]
+        yield g, species(g, name, path)
+
+
+def fluid_snapshots(path, *records):
+    """(time [s], x, y [m], then each of `records` such as "velocity/y", of the fluid particles)
+    of each snapshot of a solidus-sph checkpoint."""
+    # A wrong file (missing, not HDF5, another stage's checkpoint, a species other than the
+    # scene's "fluid", positions not in m) is one line naming it, not a traceback.
+    units = {"velocity/y": "m/s", "velocity/x": "m/s"}
+    with open_checkpoint(path, "sph") as f:
+        for g, sp in snapshots(f, path):
+            fluid = values(sp, "kind", None, path) == 0
+            yield (g.attrs["time"], values(sp, "position/x", "m", path)[fluid],
+                   values(sp, "position/y", "m", path)[fluid],
+                   *(values(sp, r, units.get(r), path)[fluid] for r in records))
+
+
 def run_tool(command, **kwargs):
     """subprocess.run(command, check=True, **kwargs), a failure one line naming the tool."""
     try:
@@ -93,3 +120,33 @@ def atomic(path):
     finally:
         if os.path.exists(tmp):
             os.remove(tmp)
+
+
+@contextlib.contextmanager
+def csv_file(path):
+    """Yields a csv.writer of the CSV file `path`, written atomically."""
+    with atomic(path) as tmp, open(tmp, "w", newline="") as f:
+        yield csv.writer(f)
+
+
+def write_table(path, rows, float_format=".6g"):
+    """`rows` (dicts with the same keys, in the same order) as the CSV `path`: a header of the
+    keys, then a line per row with its floats written as `float_format`."""
+    with csv_file(path) as w:
+        w.writerow(rows[0].keys())
+        for r in rows:
+            w.writerow([f"{v:{float_format}}" if isinstance(v, float) else v for v in r.values()])
+
+
+def pyplot():
+    """matplotlib.pyplot on the Agg backend: the charts are drawn without a display."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+def save_chart(fig, path, dpi=120):
+    """Saves the matplotlib figure `fig` as `path` (its format by the extension), atomically."""
+    with atomic(path) as tmp:  # atomic's name keeps the extension, which matplotlib goes by
+        fig.savefig(tmp, dpi=dpi)

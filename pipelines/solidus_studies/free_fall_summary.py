@@ -1,18 +1,16 @@
-#!/usr/bin/python3
 """What a free-fall run did, snapshot by snapshot (the figures of docs/sph.md, "Free fall"):
 the lowest fluid particle, the spread (radius from the block's axis that 99.9 % of the fluid
 particles lie within, and the largest), the fluid particles below the substrate's underside
 (z < -0.03 m: run off its edges), and the fluid density range; then the extreme densities over
 the run and which time-step criterion bound the steps.
 
-  /usr/bin/python3 cases/free-fall/summary.py runs/free-fall.h5
+  PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.free_fall_summary runs/free-fall.h5
 """
-import os
 import sys
+
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from checkpoint_input import open_checkpoint, species, values  # noqa: E402
+from .checkpoint_input import open_checkpoint, snapshots, values
 
 AXIS = (0.0775, 0.0775)  # the block's vertical axis, m (fluid-block "0 0 0 0.155 0.155 0.155")
 SUBSTRATE_BOTTOM = -0.03  # m (boundary-plate "... -0.03 ... 0")
@@ -23,9 +21,7 @@ def main(path):
     with open_checkpoint(path, "sph") as f:  # a wrong file: one line naming it
         lo, hi, wall_hi = np.inf, -np.inf, -np.inf
         print("t [s]  lowest fluid z [m]  r 99.9 % [m]  r max [m]  below substrate  fluid density [kg/m^3]")
-        for s in sorted(f["data"].keys(), key=int):
-            g = f["data"][s]
-            sp = species(g, "fluid", path)
+        for g, sp in snapshots(f, path):
             x, y, z = (values(sp, "position/" + c, "m", path) for c in "xyz")
             rho, fl = values(sp, "density", "kg/m^3", path), values(sp, "kind", None, path) == 0
             r = np.hypot(x[fl] - AXIS[0], y[fl] - AXIS[1])

@@ -1,11 +1,10 @@
-#!/usr/bin/python3
 """The standing wave of tests/sph/test_standing_wave.cpp by a finite-volume solver with a volume
 of fluid (OpenFOAM's interFoam, Debian's openfoam 1912): does a method that is not SPH meet
 linear theory in this setup? If it does, the test's reference and its measure are sound, and
 the SPH codes' short period is SPH's.
 
-    /usr/bin/python3 tests/sph/openfoam_standing_wave.py --out /tmp/openfoam-wave \
-        [--cells-per-metre 400 800] [--amplitude 0.005] [--length 0.2]
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.standing_wave_openfoam \
+        --out /tmp/openfoam-wave [--cells-per-metre 400 800] [--amplitude 0.005] [--length 0.2]
 
 Water 0.1 m deep in a tank of length L and height 0.2 m (open at the top), its surface at
 0.1 m + A cos(pi x / L), at rest at t = 0 (the fraction of each cell below that surface, from
@@ -19,14 +18,12 @@ About 1 min at 400 cells per metre, 6 min at 800, on one core.
 import argparse
 import math
 import os
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "dam-break"))
-from openfoam_cross_check import read_alpha, run, write_case, write_times  # noqa: E402
+from .interfoam import GRAVITY, read_alpha, run, write_case, write_times
 
-GRAVITY, DEPTH = 9.80665, 0.1  # m/s^2 (solidus-sph's default), m
+DEPTH = 0.1  # m
 
 
 def initial_fraction(nx, ny, dx, amplitude, length, samples=64):

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """One CSV row of pysph_vs_solidus.sh for a solidus-sph run, from its log and its checkpoint.
 
 The wall time is solidus-sph's own (its closing progress line: time stepping only, the
@@ -8,19 +7,16 @@ run of the same scene, scaled from steps - 1 to steps. The particle counts come 
 snapshot; the fluid particles' mean neighbour count is counted here, by the same function
 as for PySPH, on the first and the last snapshot, so both codes' figures mean the same.
 
-    solidus_run_row.py --log run.log --checkpoint run.h5 --scene dp0.005 --threads 2 \
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.benchmark_solidus_row --log run.log --checkpoint run.h5 --scene dp0.005 --threads 2 \
         --repeat 1 --load 1.3 --cpu-s 12.3 --cpu-1step-s 0.9 [--force-evaluations-per-step 1]
 """
 
 import argparse
-import os
 import re
-import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pysph_dam_break import count_neighbour_pairs  # noqa: E402
+from .benchmark_pysph_dam_break import count_neighbour_pairs
 
 SUMMARY = re.compile(r'(\d+) steps to t = (\S+) s in (\S+) s: (\S+) particle-steps/s, '
                      r'(\S+) pairs/s, (\S+) neighbours')

@@ -1,25 +1,21 @@
-#!/usr/bin/python3
 """Martin & Moyce's (1952) residual column height H = h/(2a) of the 2D dam break, and where it is
 read: the top of the fluid next to the left wall x = 0.
 
-    /usr/bin/python3 cases/dam-break/column_height.py runs/dam-break/cross-check-40.h5 \
-        [--dp 0.0025] [--bands 0:2 2:4 4:6 8:10]
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.dam_break_column_height \
+        runs/dam-break/cross-check-40.h5 [--dp 0.0025] [--bands 0:2 2:4 4:6 8:10]
 
 prints, for a solidus-sph checkpoint of the case (cases/dam-break/dam-break-2d.ini run to
-t = 0.35 s, as cross_check.py writes it), the mean error of H against Martin & Moyce for
+t = 0.35 s, as dam_break_pysph writes it), the mean error of H against Martin & Moyce for
 tau = t sqrt(g/a) < 2 and for tau = 2-3.44, read in each band of x (in units of dp from the
-wall). cross_check.py and pysph_cross_check.py read H with column_top (band 2-4 dp).
+wall). dam_break_pysph and pysph_dam_break_2d read H with column_top (band 2-4 dp).
 """
 import argparse
-import os
-import sys
 
 import numpy as np
 
-from experiments import A, G, MM_HEIGHT
-
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from checkpoint_input import fail, open_checkpoint, species, values  # noqa: E402
+from .checkpoint_input import fail, fluid_snapshots
+from .dam_break_experiments import A, G, MM_HEIGHT
+from .study_options import parse_bands
 
 
 def column_top(x, y, dp, band=(2.0, 4.0)):
@@ -47,22 +43,6 @@ def height_errors(t, top, dp):
     return np.interp(MM_HEIGHT[:, 0], tau, H, left=np.nan, right=np.nan) / MM_HEIGHT[:, 1] - 1.0
 
 
-def fluid_snapshots(path, *records):
-    """(time [s], x, y [m], then each of `records` such as "velocity/y", of the fluid particles)
-    of each snapshot of a solidus-sph checkpoint."""
-    # A wrong file (missing, not HDF5, another stage's checkpoint, a species other than the
-    # scene's "fluid", positions not in m) is one line naming it, not a traceback.
-    units = {"velocity/y": "m/s", "velocity/x": "m/s"}
-    with open_checkpoint(path, "sph") as f:
-        for s in sorted(f["data"].keys(), key=int):
-            g = f["data"][s]
-            sp = species(g, "fluid", path)
-            fluid = values(sp, "kind", None, path) == 0
-            yield (g.attrs["time"], values(sp, "position/x", "m", path)[fluid],
-                   values(sp, "position/y", "m", path)[fluid],
-                   *(values(sp, r, units.get(r), path)[fluid] for r in records))
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("checkpoint", help="a solidus-sph checkpoint of cases/dam-break/dam-break-2d.ini")
@@ -72,12 +52,7 @@ def main():
     args = ap.parse_args()
     if not args.dp > 0:
         fail(f"--dp {args.dp:g}: expected a particle spacing > 0 in m")
-    try:
-        bands = [tuple(float(v) for v in b.split(":")) for b in args.bands]
-        if any(len(b) != 2 or not b[0] < b[1] for b in bands):
-            raise ValueError
-    except ValueError:
-        fail(f"--bands {' '.join(args.bands)}: expected FROM:TO pairs in dp, FROM < TO")
+    bands = parse_bands(args.bands, "--bands", "dp")
     t, tops = [], {b: [] for b in bands}
     for time, x, y in fluid_snapshots(args.checkpoint):
         t.append(time)

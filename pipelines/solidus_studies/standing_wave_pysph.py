@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """PySPH's WCSPH scheme on the standing wave of tests/sph/test_standing_wave.cpp: the same
 particles (fluid lattice stretched to the surface H + A cos(pi x / L), hydrostatic densities
 below it, masses scaled with the stretch; three layers of dynamic wall particles), Wendland C2,
@@ -6,8 +5,8 @@ h = 1.3 dp, c0 = 10 m/s, alpha = 0.1, CFL 0.2. A code-to-code check: is the shor
 model's or solidus-sph's? What differs: PySPH's scheme always adds XSPH (eps = 0.5), and its
 integrator is predict-evaluate-correct; its walls start at rho0.
 
-    /usr/bin/python3 tests/sph/pysph_standing_wave.py --openmp -d /tmp/pysph-wave \
-        [--dp 0.0025] [--amplitude 0.005] [--length 0.2]
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.standing_wave_pysph --openmp \
+        -d /tmp/pysph-wave [--dp 0.0025] [--amplitude 0.005] [--length 0.2]
 
 Prints the period (from the first to the fourth zero crossing of the fluid's centre of mass
 along x, as the C++ test measures it) against linear theory. About 1 min on 2 threads.

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """PySPH's WCSPH scheme on the Solidus 3D dam break, timed for a fixed number of steps.
 
 The reference side of docs/performance.md, "PySPH comparison": the same scene as
@@ -10,10 +9,11 @@ side by side. Only the steps are timed: PySPH generates and compiles its kernels
 Sample runs (run with Debian's /usr/bin/python3, which is the one that has pysph):
 
     # built-in scene: column a x a x 2a (x, y, z) in a tank 4a long, a deep
-    OMP_NUM_THREADS=2 /usr/bin/python3 pysph_dam_break.py --openmp --dp 0.005 \
-        --steps 100 --result-json /tmp/pysph/r.json -d /tmp/pysph/out
+    OMP_NUM_THREADS=2 PYTHONPATH=pipelines /usr/bin/python3 \
+        -m solidus_studies.benchmark_pysph_dam_break --openmp --dp 0.005 --steps 100 --result-json /tmp/pysph/r.json -d /tmp/pysph/out
     # exactly the particles of a Solidus checkpoint (kind 0 fluid, 1 boundary)
-    /usr/bin/python3 pysph_dam_break.py --openmp --from-checkpoint seed.h5 ...
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.benchmark_pysph_dam_break --openmp \
+        --from-checkpoint seed.h5 ...
 
 The scene (SI units, z up, gravity -z): fluid on a cubic lattice of spacing dp with
 particle centres at (i + 1/2) dp inside 0 < x < a, 0 < y < a, 0 < z < 2a; dynamic
@@ -147,6 +147,22 @@ def read_solidus_checkpoint(path, step=None, dimension=3):
     return merged
 
 
+def one_smoothing_length(source, path):
+    """The smoothing length h [m] that every particle of read_solidus_checkpoint's `source`
+    (read from `path`) has: the scheme takes one."""
+    h = np.concatenate([source['fluid']['h'], source['boundary']['h']])
+    if h.max() > h.min() * (1 + 1e-12):
+        raise SystemExit('%s: smoothing_length varies; expected one h' % path)
+    return float(h[0])
+
+
+def wcsph_arrays(source):
+    """PySPH's particle arrays 'fluid' and 'boundary' of read_solidus_checkpoint's `source`."""
+    return [get_particle_array_wcsph(name=name, x=s['x'], y=s['y'], z=s['z'], m=s['m'],
+                                     rho=s['rho'], h=s['h'])
+            for name, s in ((name, source[name]) for name in ('fluid', 'boundary'))]
+
+
 def count_neighbour_pairs(fluid_xyz, boundary_xyz, radius):
     """Ordered pairs (i, j), j != i, with |r_i - r_j| < radius, by kind of i and j:
     {'ff', 'fb', 'bf', 'bb'} (f = fluid, b = boundary; first letter i, the gatherer)."""
@@ -219,11 +235,7 @@ class SolidusDamBreak(Application):
         self.tank_height = o.tank_height if o.tank_height is not None else 2.0 * o.a
         if o.from_checkpoint:
             self.source = read_solidus_checkpoint(o.from_checkpoint, o.checkpoint_step)
-            h = np.concatenate([self.source['fluid']['h'], self.source['boundary']['h']])
-            if h.max() > h.min() * (1 + 1e-12):
-                raise SystemExit('%s: smoothing_length varies; this benchmark needs one h'
-                                 % o.from_checkpoint)
-            self.h0 = float(h[0])
+            self.h0 = one_smoothing_length(self.source, o.from_checkpoint)
         else:
             self.source = None
             self.h0 = o.hdx * o.dp
@@ -255,12 +267,7 @@ class SolidusDamBreak(Application):
     def create_particles(self):
         o = self.options
         if self.source is not None:
-            arrays = []
-            for name in ('fluid', 'boundary'):
-                s = self.source[name]
-                arrays.append(get_particle_array_wcsph(
-                    name=name, x=s['x'], y=s['y'], z=s['z'], m=s['m'],
-                    rho=s['rho'], h=s['h']))
+            arrays = wcsph_arrays(self.source)
         else:
             fluid, boundary = dam_break_scene(o.a, o.dp, self.tank_length,
                                               self.tank_height, o.boundary_layers)

@@ -1,10 +1,10 @@
-#!/usr/bin/python3
 """Prints, as shell assignments, the scene settings of a solidus-sph case file that
 pysph_vs_solidus.sh passes to PySPH: the sound speed, artificial viscosity, CFL number,
 h/dp, reference density and, for PySPH's own copy of the scene (--pysph-only), the column
 width a, tank length and height. Values absent from the file take solidus-sph's defaults.
 
-    eval "$(case_scene.py cases/dam-break/dam-break-3d.ini)"
+    eval "$(PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.benchmark_case_scene \
+        cases/dam-break/dam-break-3d.ini)"
 
 Refuses (exit 2) a case that PySPH's side cannot run as the same scene: not 3D, a kernel
 other than Wendland C2, gravity other than the default, or a scene that is not one column
@@ -78,5 +78,5 @@ def main(path):
 
 if __name__ == '__main__':
     if len(sys.argv) != 2:
-        raise SystemExit('usage: case_scene.py CASE.ini')
+        raise SystemExit('usage: python3 -m solidus_studies.benchmark_case_scene CASE.ini')
     main(sys.argv[1])

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Two side studies of the 2D dam break at dp = a/40 (docs/sph.md, "Dam break"); explorations,
 not checks:
 
@@ -9,30 +8,34 @@ not checks:
     from t = 0 (--boundary-plate, --plate-motion); the front's errors against both experiments,
     its speed dZ/dT over T = 2.4-3.2, the fluid particles moving up faster than 0.5 m/s in
     the first snapshot at or after t = 0.05 s (fluid dragged by the moving wall), and the
-    residual column height against Martin & Moyce (column_height.py's reading, 2-4 dp from the
-    wall). The runs go on to t = 0.35 s (tau = 3.47) for the height; the front is read up to
+    residual column height against Martin & Moyce (dam_break_column_height's reading, 2-4 dp
+    from the wall). The runs go on to t = 0.35 s (tau = 3.47) for the height; the front is read up to
     T = 3.4, where the experiments' data end.
 
-  cases/dam-break/gate_exploration.py --tool build/tools/solidus-sph/solidus-sph \\
-      --out runs/dam-break --figures docs/figures [--speeds 1 2 4]
+  PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.dam_break_gate \\
+      --tool build/tools/solidus-sph/solidus-sph --out runs/dam-break --figures docs/figures \\
+      [--speeds 1 2 4]
 
 Writes <figures>/dam_break_gate.csv (one row per gate speed; speed 0 is the plain case) and
 <figures>/dam_break_front_neighbours.csv (the neighbour check). About 40 s.
 """
-import argparse, csv, os, sys
+import argparse
+import os
+import sys
+
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from checkpoint_input import atomic, run_tool  # noqa: E402
-from column_height import column_top, fluid_snapshots, height_errors  # noqa: E402
-from experiments import A, G, KO, MM, MM_HEIGHT, compared  # noqa: E402
-from front_vs_resolution import errors, study_arguments  # noqa: E402
+from . import case_file
+from .checkpoint_input import csv_file, fluid_snapshots, run_tool, write_table
+from .dam_break_column_height import column_top, height_errors
+from .dam_break_experiments import A, G, KO, MM, MM_HEIGHT, compared
+from .dam_break_front import errors
+from .study_options import study_arguments
 
 CELLS = 40
 DP = A / CELLS
 H = 1.3 * DP
-END_TIME = 0.35  # s, tau = 3.47: past Martin & Moyce's last column height (as cross_check.py)
+END_TIME = 0.35  # s, tau = 3.47: past Martin & Moyce's last column height (as dam_break_pysph)
 T_FRONT_END = 3.4  # the front is read up to here: the experiments' data end at T = 3.33
 
 
@@ -73,7 +76,7 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     os.makedirs(args.figures, exist_ok=True)
-    case = os.path.join(os.path.dirname(os.path.abspath(__file__)), "dam-break-2d.ini")
+    case = case_file("dam-break", "dam-break-2d.ini")
     env = dict(os.environ, OMP_WAIT_POLICY="passive")
     rows = []
     for v in [0.0] + args.speeds:
@@ -110,17 +113,11 @@ def main():
         if v == 0:
             shift = front_shift(out)
             print("front shift (dp) when only particles with >= n neighbours count:", shift, flush=True)
-            with atomic(os.path.join(args.figures, "dam_break_front_neighbours.csv")) as tmp, \
-                    open(tmp, "w", newline="") as f:
-                w = csv.writer(f)
+            with csv_file(os.path.join(args.figures, "dam_break_front_neighbours.csv")) as w:
                 w.writerow(["min_neighbours", "largest_front_shift_dp_T_ge_1"])
                 for n, d in shift.items():
                     w.writerow([n, f"{d:.4g}"])
-    with atomic(os.path.join(args.figures, "dam_break_gate.csv")) as tmp, open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{x:.6g}" if isinstance(x, float) else x) for k, x in r.items()})
+    write_table(os.path.join(args.figures, "dam_break_gate.csv"), rows)
 
 
 if __name__ == "__main__":

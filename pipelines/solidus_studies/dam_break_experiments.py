@@ -1,9 +1,8 @@
-#!/usr/bin/python3
-"""The dam break's reference data, the one copy the case's scripts
-import: Martin & Moyce's (1952) surge front and residual column height, and Koshizuka & Oka's
-(1996) surge front, for a column of width a and height 2a.
+"""The dam break's reference data, the one copy the dam-break studies import: Martin & Moyce's
+(1952) surge front and residual column height, and Koshizuka & Oka's (1996) surge front, for a
+column of width a and height 2a.
 
-    /usr/bin/python3 cases/dam-break/experiments.py
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.dam_break_experiments
 
 prints how far the two experiments' fronts lie from each other for T >= 1 (each interpolated
 linearly at the other's points) and how wide the band within 5 % of both is there: the figures

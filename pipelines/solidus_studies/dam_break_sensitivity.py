@@ -1,26 +1,28 @@
-#!/usr/bin/python3
 """Dam break at the default resolution (a/40): how the surge front's lead over Martin & Moyce
 (1952) and Koshizuka & Oka (1996) depends on each numerical parameter of the model.
 
-  cases/dam-break/sensitivity.py --tool build/tools/solidus-sph/solidus-sph \
-      --out runs/dam-break --figures docs/figures [--jobs 2]
+  PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.dam_break_sensitivity \
+      --tool build/tools/solidus-sph/solidus-sph --out runs/dam-break --figures docs/figures [--jobs 2]
 
 Each run is cases/dam-break/dam-break-2d.ini with one or two options changed (one thread each,
 --jobs runs side by side). Writes <figures>/dam_break_sensitivity.csv and
 <figures>/dam_break_sensitivity.png: the mean signed error for T >= 1 against Monaghan's estimate of
 the artificial viscosity's kinematic viscosity, nu_art = alpha c0 h / 8 in 2D (Monaghan 2005,
 Rep. Prog. Phys. 68, 1703, section 4.2), with the resolution sweep's runs
-(<figures>/dam_break_resolution.csv, written by front_vs_resolution.py) beside them.
+(<figures>/dam_break_resolution.csv, written by dam_break_resolution) beside them.
 """
-import csv, os, sys
+import csv
+import os
+import sys
 from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from checkpoint_input import atomic, fail, run_tool  # noqa: E402
-from experiments import A, G, KO, MM, compared  # noqa: E402
-from front_vs_resolution import errors, front, front_speed, positive_int, study_arguments  # noqa: E402
+from . import case_file
+from .checkpoint_input import fail, pyplot, run_tool, save_chart, write_table
+from .dam_break_experiments import A, G, KO, MM, compared
+from .dam_break_front import errors, front, front_speed
+from .study_options import positive_int, study_arguments
 
 DEFAULT = {"alpha": 0.1, "sound-speed": 20.0, "h-factor": 1.3, "dp": A / 40}
 # (label, options changed from the case file). The pairs with alpha * c0 = 2 m/s keep the
@@ -54,7 +56,7 @@ def nu_art(p):
 
 def run(tool, out_dir, index, label, changed):
     out = os.path.join(out_dir, f"dam-break-2d-sensitivity-{index}.h5")
-    cmd = [tool, "--config", os.path.join(os.path.dirname(os.path.abspath(__file__)), "dam-break-2d.ini"),
+    cmd = [tool, "--config", case_file("dam-break", "dam-break-2d.ini"),
            "--end-time", str(3.4 / np.sqrt(2 * G / A)), "--snapshot-interval", "0.005", "--threads", "1",
            "--timing", out + ".timing.csv", "--output", out, "-q"]
     for k, v in changed.items():
@@ -99,18 +101,12 @@ def main():
     with ThreadPoolExecutor(args.jobs) as pool:
         rows = list(pool.map(lambda a: run(args.tool, args.out, a[0], *a[1]), enumerate(RUNS)))
     print(f"Martin & Moyce: dZ/dT = {front_speed(MM[:, 0], MM[:, 1]):.3f} over T = 2.3-3.1")
-    with atomic(table) as tmp, open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
+    write_table(table, rows)
     plot(rows, args.figures)
 
 
 def plot(rows, figures):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6.8, 4.6))
     groups = [("alpha", lambda r: r["run"].startswith("alpha") or r["run"] == "default", "o", "alpha 0.02-1 (c0 20; alpha 1 at CFL 0.1)"),
               ("c0", lambda r: r["run"] in ("c0 10", "c0 40"), "s", "c0 10, 40 m/s (alpha 0.1)"),
@@ -145,8 +141,7 @@ def plot(rows, figures):
     ax.set_title("2D dam break (a/40 unless marked): front lead against nu_art")
     ax.legend(fontsize=7); ax.grid(alpha=0.3, which="both")
     fig.tight_layout()
-    with atomic(os.path.join(figures, "dam_break_sensitivity.png")) as tmp:
-        fig.savefig(tmp, dpi=120)
+    save_chart(fig, os.path.join(figures, "dam_break_sensitivity.png"))
 
 
 if __name__ == "__main__":

@@ -1,8 +1,7 @@
-#!/usr/bin/python3
 """Does a fluid at rest stay at rest? How the interior of a solidus-sph tank moves off its
 starting lattice, and what it settles into.
 
-    /usr/bin/python3 cases/hydrostatic-tank/structure.py runs/tank.h5
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.hydrostatic_tank_structure runs/tank.h5
 
 prints, for each snapshot of a checkpoint of a tank started on the solver's lattice (square in
 2D, simple cubic in 3D), over the interior (the fluid at least 3 h from every face of the
@@ -18,15 +17,12 @@ starting fluid block):
 docs/sph.md ("A fluid at rest") quotes these for cases/hydrostatic-tank at several --h-factor.
 """
 import argparse
-import os
-import sys
 
 import numpy as np
 from scipy.spatial import cKDTree
 from scipy.special import sph_harm
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from checkpoint_input import open_checkpoint, species, values  # noqa: E402
+from .checkpoint_input import open_checkpoint, snapshots as fluid_species, values
 
 
 def snapshots(path):
@@ -34,9 +30,7 @@ def snapshots(path):
     fluid particles of each snapshot, sorted by id."""
     # The file's stage, species and units are checked: a wrong file is one line naming it.
     with open_checkpoint(path, "sph") as f:
-        for s in sorted(f["data"].keys(), key=int):
-            g = f["data"][s]
-            sp = species(g, "fluid", path)
+        for g, sp in fluid_species(f, path):
             fluid = values(sp, "kind", None, path) == 0
             ids = values(sp, "id", None, path)[fluid]
             order = np.argsort(ids)

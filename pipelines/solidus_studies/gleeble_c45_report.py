@@ -1,7 +1,6 @@
-#!/usr/bin/python3
 """Summarise a solidus-heat checkpoint of the Gleeble C45 scene against the seed's FEM figures.
 
-    /usr/bin/python3 cases/gleeble-c45/report.py runs/gleeble-c45/heat.h5
+    PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.gleeble_c45_report runs/gleeble-c45/heat.h5
 
 Prints: the largest control error after the first second of each programme segment, the
 centre and surface temperature at mid-span at the end of heating, their difference, the
@@ -9,12 +8,10 @@ length of the zone above the solidus (on the axis and on the surface), the energ
 and the peak power / voltage / current.
 """
 import argparse
-import os
-import sys
+
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-from checkpoint_input import fail, open_checkpoint  # noqa: E402
+from .checkpoint_input import fail, open_checkpoint
 
 SOLIDUS_C = 1412.42
 SEED = {"centre": 1421.5, "surface": 1380.0, "difference": 41.25}
