@@ -4,9 +4,9 @@
 //   build/tests/pores/bench_pores --benchmark_min_time=0.01 --benchmark_repetitions=2
 #include <benchmark/benchmark.h>
 
-#include "porosity.hpp"
+#include "pores/porosity.hpp"
+#include "pores/voxelize.hpp"
 #include "synthetic.hpp"
-#include "voxelize.hpp"
 
 namespace {
 

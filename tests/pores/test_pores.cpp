@@ -24,15 +24,17 @@
 #include "core/error.hpp"
 #include "core/sha256.hpp"
 #include "io/checkpoint.hpp"
-#include "pores_stage.hpp"
-#include "porosity.hpp"
-#include "solidification_history.hpp"
+#include "pores/pore_closure.hpp"
+#include "pores/pores_stage.hpp"
+#include "pores/porosity.hpp"
+#include "solidification/solidification_history.hpp"
 #include "synthetic.hpp"
 
 namespace {
 
 using namespace solidus;
 using namespace solidus::pores;
+using namespace solidus::solidification;
 using synthetic::LatticeSpec;
 using synthetic::make_lattice;
 

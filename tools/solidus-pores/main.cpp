@@ -3,7 +3,7 @@
 // See docs/porosity.md.
 #include <iostream>
 
-#include "pores_stage.hpp"
+#include "pores/pores_stage.hpp"
 
 int main(int argc, char** argv) {
   solidus::pores::PoresOptions options;

@@ -8,9 +8,9 @@
 #include <numeric>
 
 #include "core/error.hpp"
-#include "envelope.hpp"
-#include "porosity.hpp"
-#include "vdb_ops.hpp"
+#include "pores/envelope.hpp"
+#include "pores/porosity.hpp"
+#include "pores/vdb_ops.hpp"
 
 namespace solidus::pores {
 

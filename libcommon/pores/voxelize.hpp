@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "particles/particle_set.hpp"
-#include "voxel_box.hpp"
+#include "pores/voxel_box.hpp"
 
 namespace solidus::pores {
 

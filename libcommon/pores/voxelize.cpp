@@ -1,4 +1,4 @@
-#include "voxelize.hpp"
+#include "pores/voxelize.hpp"
 
 #include <algorithm>
 #include <cmath>

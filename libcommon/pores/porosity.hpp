@@ -10,7 +10,7 @@
 
 #include "mesh/tet_mesh.hpp"
 #include "particles/particle_set.hpp"
-#include "voxelize.hpp"
+#include "pores/voxelize.hpp"
 
 namespace solidus::pores {
 

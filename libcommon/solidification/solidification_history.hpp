@@ -1,17 +1,17 @@
 #pragma once
-// What the SPH series says about each particle's solidification: when it crossed the solidus,
-// the temperature gradient G and cooling rate Tdot then, and the Niyama criterion
-// Ny = G / sqrt(Tdot) (Niyama et al., AFS Int. Cast Met. J. 7 (1982) 52), the casting
-// industry's porosity indicator; and, per pore, the time its wall finished solidifying.
+// What a series of particle snapshots says about each particle's solidification: when it
+// crossed the solidus, the temperature gradient G and cooling rate Tdot then, and the Niyama
+// criterion Ny = G / sqrt(Tdot) (Niyama et al., AFS Int. Cast Met. J. 7 (1982) 52), the
+// casting industry's porosity indicator. Physics of the particles alone (no grid, no OpenVDB):
+// the pores stage reads it from the SPH series, and a stage that solidifies in time can keep
+// it as it steps.
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
 
 #include "particles/particle_set.hpp"
 
-namespace solidus::pores {
-
-struct PorosityResult;
+namespace solidus::solidification {
 
 // Unit of Ny in SI, and the factor to the (degC min)^(1/2) / cm that steel data quote.
 inline constexpr const char* niyama_unit = "K^0.5 s^0.5 m^-1";
@@ -48,10 +48,4 @@ class SolidusTracker {
 std::vector<double> temperature_gradient_norm(const particles::ParticleSet& p,
                                               const std::vector<std::size_t>& which);
 
-// Closure time of each pore: the latest solidus crossing among the particles whose kernel
-// support reaches one of the pore's voxels (its wall), positions of `p` (the analysed
-// snapshot). Left NaN for a pore with a wall particle that never crossed.
-void assign_closure_times(PorosityResult& result, const particles::ParticleSet& p,
-                          const std::vector<double>& crossing_time);
-
-}  // namespace solidus::pores
+}  // namespace solidus::solidification

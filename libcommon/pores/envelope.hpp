@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "voxel_box.hpp"
+#include "pores/voxel_box.hpp"
 
 namespace solidus::pores {
 

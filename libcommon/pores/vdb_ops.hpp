@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "mesh/tet_mesh.hpp"
-#include "voxel_box.hpp"
+#include "pores/voxel_box.hpp"
 
 namespace solidus::pores {
 

@@ -1,4 +1,4 @@
-#include "envelope.hpp"
+#include "pores/envelope.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // Every use of OpenVDB in the porosity stage (its headers cost ~20 s of compile time each).
-#include "vdb_ops.hpp"
+#include "pores/vdb_ops.hpp"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/LevelSetUtil.h>
@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "porosity.hpp"
+#include "pores/porosity.hpp"
 
 namespace solidus::pores {
 

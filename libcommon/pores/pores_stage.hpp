@@ -7,7 +7,7 @@
 #include <string>
 
 #include "cli/tool.hpp"
-#include "porosity.hpp"
+#include "pores/porosity.hpp"
 
 namespace solidus::pores {
 

@@ -1,4 +1,4 @@
-#include "pores_stage.hpp"
+#include "pores/pores_stage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,8 +16,9 @@
 #include "core/version.hpp"
 #include "io/checkpoint.hpp"
 #include "materials/material.hpp"
-#include "solidification_history.hpp"
-#include "vdb_ops.hpp"
+#include "pores/pore_closure.hpp"
+#include "pores/vdb_ops.hpp"
+#include "solidification/solidification_history.hpp"
 
 namespace solidus::pores {
 
@@ -292,7 +293,7 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
   std::size_t crossed = 0;
   double niyama_min = std::numeric_limits<double>::quiet_NaN();
   if (o.niyama) {
-    SolidusTracker tracker(p, material->solidus);
+    solidification::SolidusTracker tracker(p, material->solidus);
     std::size_t snapshots = 0;
     for (const auto& s : reader.steps()) {
       if (s.step > report.step) break;
@@ -303,19 +304,20 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
         context.progress->report("solidification history: step " + std::to_string(s.step) + " (t = " +
                                  fmt(s.time, 6) + " s)");
     }
-    const SolidusCrossings& x = tracker.crossings();
+    const solidification::SolidusCrossings& x = tracker.crossings();
     crossing_time = x.time;
     for (double v : x.niyama)
       if (!std::isnan(v)) {
         ++crossed;
         if (!(v >= niyama_min)) niyama_min = v;
       }
-    extra["niyama"] = {niyama_unit, x.niyama};
+    extra["niyama"] = {solidification::niyama_unit, x.niyama};
     extra["solidus_time"] = {"s", x.time};
     report.notes += "; niyama from " + std::to_string(snapshots) + " snapshots: " + std::to_string(crossed) +
                     " of " + std::to_string(p.size()) + " particles crossed the solidus";
     if (crossed > 0)
-      report.notes += ", lowest Ny " + fmt(niyama_min * niyama_si_to_celsius_minute_cm, 4) + " (degC min)^0.5/cm";
+      report.notes += ", lowest Ny " + fmt(niyama_min * solidification::niyama_si_to_celsius_minute_cm, 4) +
+                      " (degC min)^0.5/cm";
   }
   report.result = extract_porosity(p, mesh ? &*mesh : nullptr, fs_all.empty() ? nullptr : &fs, o.extract,
                                    extra.empty() ? nullptr : &extra);
@@ -357,7 +359,7 @@ PoresReport run_pores(const PoresOptions& o, const cli::ToolContext& context) {
   f.set_attr("/", "source_step", report.step);
   f.set_attr("/", "envelope", to_string(r.envelope_source));
   if (o.niyama) {
-    f.set_attr("/", "niyama_unit", std::string(niyama_unit));
+    f.set_attr("/", "niyama_unit", std::string(solidification::niyama_unit));
     f.set_attr("/", "niyama_min", niyama_min);
     f.set_attr("/", "solidus_crossings", std::int64_t(crossed));
   }
