@@ -22,3 +22,8 @@ add_test(NAME Pipeline.MakeRestartFromHeat
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_make_restart.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_BINARY_DIR}/tools)
 set_tests_properties(Pipeline.MakeRestartFromHeat PROPERTIES LABELS pipeline TIMEOUT 600)
+# The studies' package (pipelines/solidus_studies): every module imports as `python3 -m` runs it,
+# and none edits sys.path.
+add_test(NAME Pipeline.StudiesImportByName
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_studies_import.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Pipeline.StudiesImportByName PROPERTIES LABELS pipeline)
