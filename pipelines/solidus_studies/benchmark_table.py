@@ -107,5 +107,5 @@ def main(path):
 
 if __name__ == '__main__':
     if len(sys.argv) != 2:
-        raise SystemExit('usage: pysph_vs_solidus_table.py runs.csv')
+        raise SystemExit('usage: python3 -m solidus_studies.benchmark_table runs.csv')
     main(sys.argv[1])

@@ -82,7 +82,7 @@ class StandingWave(Application):
         i = np.nonzero(s[1:] != s[:-1])[0]
         zeros = t[i] + (t[i + 1] - t[i]) * x[i] / (x[i] - x[i + 1])
         if zeros.size < 4:
-            raise SystemExit('pysph_standing_wave.py: the centre of mass crossed L/2 only %d times' % zeros.size)
+            raise SystemExit('standing_wave_pysph: the centre of mass crossed L/2 only %d times' % zeros.size)
         period = 2.0 * (zeros[3] - zeros[0]) / 3.0
         o = self.options
         print('PySPH standing wave, dp = %g m, h = %g dp, A = %g m, L = %g m: period %.4f s, linear '
