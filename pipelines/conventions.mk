@@ -10,7 +10,7 @@ MAKEFLAGS += --no-builtin-rules --no-builtin-variables
 
 TOP := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
 BIN := $(TOP)/build/tools
-# libgomp spins idle threads by default, which starves a shared 2-core machine (docs/sph.md).
+# libgomp spins idle threads by default, which starves a shared 2-core machine (docs/performance.md, "Threads on a shared machine").
 export OMP_WAIT_POLICY ?= passive
 
 # $(call run-stage,OUTPUT,COMMAND): runs a stage's tool. A tool that stops (a step that does not

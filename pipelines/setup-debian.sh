@@ -3,7 +3,7 @@
 # Idempotent: when everything is already installed it only runs dpkg-query (well under a second).
 #   pipelines/setup-debian.sh               what the build, the tests and the cases need
 #   pipelines/setup-debian.sh --benchmarks  also PySPH and OpenFOAM, for the side-by-side SPH benchmark
-#                                           and the cross-checks by other codes (docs/sph.md)
+#                                           and the cross-checks by other codes (docs/verification/sph-dam-break-cross-checks.md)
 set -euo pipefail
 
 PACKAGES=(

@@ -6,7 +6,7 @@ column of width a and height 2a.
 
 prints how far the two experiments' fronts lie from each other for T >= 1 (each interpolated
 linearly at the other's points) and how wide the band within 5 % of both is there: the figures
-docs/sph.md quotes on why no run can meet the 5 % criterion against both by chance.
+docs/verification/sph-dam-break.md quotes on why no run can meet the 5 % criterion against both by chance.
 """
 import numpy as np
 

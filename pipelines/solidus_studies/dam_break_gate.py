@@ -1,4 +1,4 @@
-"""Two side studies of the 2D dam break at dp = a/40 (docs/sph.md, "Dam break"); explorations,
+"""Two side studies of the 2D dam break at dp = a/40 (docs/verification/sph-dam-break.md); explorations,
 not checks:
 
  1. Is the front a few stray particles? For the plain case, the largest x of fluid particles

@@ -1,11 +1,11 @@
 """The 2D dam break by a finite-volume Navier-Stokes solver with a volume of fluid (OpenFOAM's
 interFoam, Debian's openfoam 1912): an independent method's surge front and column height, for
-docs/sph.md.
+docs/verification/sph-dam-break-cross-checks.md.
 
     PYTHONPATH=pipelines /usr/bin/python3 -m solidus_studies.dam_break_openfoam --out runs/openfoam \
         --figures docs/figures [--cells 20 40 80] [--walls slip noSlip] [--plot-only]
 
-Why: the SPH front leads Martin & Moyce by more as the resolution grows (docs/sph.md). Is that
+Why: the SPH front leads Martin & Moyce by more as the resolution grows (docs/verification/sph-dam-break.md). Is that
 lead SPH's, or does any converged solution of the flow's equations lead the experiment? interFoam
 shares no code and no discretisation with SPH: a fixed grid, a sharp interface (MULES), water and
 air both solved, incompressible. Same scene as cases/dam-break/dam-break-2d.ini: a column a = 0.1 m

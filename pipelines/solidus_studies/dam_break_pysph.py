@@ -1,7 +1,7 @@
 """The 2D dam break run by solidus-sph and by PySPH on the same particles: surge front and
 residual column height against Martin & Moyce (1952) (their data: dam_break_experiments).
 
-A code-to-code cross-check (docs/sph.md): it tells whether solidus-sph's lead over the
+A code-to-code cross-check (docs/verification/sph-dam-break-cross-checks.md): it tells whether solidus-sph's lead over the
 experiment is its own or shared by another implementation of the same model; it is not a
 check of either against the experiment.
 

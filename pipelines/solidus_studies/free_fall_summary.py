@@ -1,4 +1,4 @@
-"""What a free-fall run did, snapshot by snapshot (the figures of docs/sph.md, "Free fall"):
+"""What a free-fall run did, snapshot by snapshot (the figures of docs/verification/sph-free-fall.md):
 the lowest fluid particle, the spread (radius from the block's axis that 99.9 % of the fluid
 particles lie within, and the largest), the fluid particles below the substrate's underside
 (z < -0.03 m: run off its edges), and the fluid density range; then the extreme densities over

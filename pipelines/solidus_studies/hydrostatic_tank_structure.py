@@ -14,7 +14,7 @@ starting fluid block):
 - the rms speed [m/s], and the part of it at the particles' scale: the rms of each particle's
   velocity less the mean velocity of the interior particles in its cell of side 4 dp (a slosh or
   a circulation is in the mean, a particle-scale stirring in the rest).
-docs/sph.md ("A fluid at rest") quotes these for cases/hydrostatic-tank at several --h-factor.
+docs/verification/sph-at-rest.md quotes these for cases/hydrostatic-tank at several --h-factor.
 """
 import argparse
 

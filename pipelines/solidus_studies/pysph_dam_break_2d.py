@@ -1,6 +1,6 @@
 """PySPH's WCSPH scheme on solidus-sph's 2D dam break: surge front and residual column height.
 
-A code-to-code cross-check for docs/sph.md, not a check against the experiments: does
+A code-to-code cross-check for docs/verification/sph-dam-break-cross-checks.md, not a check against the experiments: does
 another SPH code, on exactly the same particles, lead Martin & Moyce's front as solidus-sph
 does? PySPH (Debian's python3-pysph 1.0~b1) reads the initial snapshot of a solidus-sph run
 (cases/dam-break/dam-break-2d.ini), and runs it with the same Wendland C2 kernel, h, sound

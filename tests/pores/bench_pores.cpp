@@ -1,6 +1,6 @@
 // Voxelising particle sets with the porosity stage: a 100^3 simple cubic lattice (1e6
 // particles, h = 1.3 dp) at voxel sizes dp and dp/2, and the whole extraction (kernel sums,
-// envelope closing, segmentation). Figures in docs/porosity.md. Run:
+// envelope closing, segmentation). Figures in docs/performance.md ("Porosity"). Run:
 //   build/tests/pores/bench_pores --benchmark_min_time=0.01 --benchmark_repetitions=2
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 // Seeding one million particles into the Gleeble specimen (10 mm x 125 mm cylinder mesh, the
 // whole volume, simple cubic lattice) and the parts of that run: building the spatial index,
-// seeding, and the FE integrals of the mass/enthalpy check. Figures in docs/seeding.md.
+// seeding, and the FE integrals of the mass/enthalpy check. Figures in docs/performance.md ("Seeding").
 #include <benchmark/benchmark.h>
 
 #include <cmath>

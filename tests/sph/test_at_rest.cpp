@@ -13,7 +13,7 @@
 //   diffusion) to 6 s. Stable lattices stay put; unstable ones (the default h = 1.3 dp among
 //   them) rearrange, into a hexagonal lattice exactly where the analysis finds that stable.
 // - SphLatticeAnalysis.DISABLED_PrintStabilityMap: the h/dp ranges of stability that
-//   docs/sph.md quotes, for the solver's lattices and solidus-seed's hcp.
+//   docs/verification/sph-at-rest.md quotes, for the solver's lattices and solidus-seed's hcp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -296,7 +296,7 @@ double bond_order(const ParticleArrays& q, const std::vector<std::size_t>& which
 //   (psi_6 above 0.85) where the hexagonal lattice of the same density is stable (1.3 and 1.7 dp,
 //   that is 1.21 and 1.58 times its spacing), none where it is not (1.1 and 1.5 dp). 2.2 dp (2.05
 //   times) is left out: the square lattice's slowest instability, it starts only after 2 s and
-//   is still ordering at 12 s (psi_6 0.85; docs/sph.md).
+//   is still ordering at 12 s (psi_6 0.85; docs/verification/sph-at-rest.md).
 // Not checked: when the new arrangement comes to rest. That is not the analysis's, and it
 // depends on the run's last bits: at 1.3 dp the AVX-512 build's interior moves 0.018 dp over
 // 4-6 s, the AVX2 and SSE2 builds' 0.09-0.10 dp; the first rests from 5 s on, the others from 17 s.
@@ -381,7 +381,7 @@ TEST_P(SphHydrostaticTankAtRest, StaysPutOrSettlesIntoTheLatticeTheAnalysisFinds
 INSTANTIATE_TEST_SUITE_P(Cases, SphHydrostaticTankAtRest, testing::Values(1.0, 1.1, 1.3, 1.38, 1.5, 1.7, 2.0));
 
 TEST(SphLatticeAnalysis, DISABLED_PrintStabilityMap) {
-  // Not a check: the figures of docs/sph.md. Stability at p / (rho c0^2) = 0.005 (the sign of
+  // Not a check: the figures of docs/verification/sph-at-rest.md. Stability at p / (rho c0^2) = 0.005 (the sign of
   // the least eigenvalue does not depend on it while it is small), h/dp every 0.02.
   for (const auto kernel : {KernelType::wendland_c2, KernelType::cubic_spline})
     for (const Lattice l : {Lattice::square, Lattice::hexagonal, Lattice::simple_cubic, Lattice::hcp}) {

@@ -11,7 +11,7 @@
 // (mean error against Martin & Moyce 4.3, 7.7, 9.2, 10.0, 11.3 % at a/20, a/40, a/60, a/80,
 // a/120): the resolved inviscid flow leads the experiments, whose gate was not removed instantly.
 // PySPH's WCSPH scheme on the same particles leads them by 1.4-2.1 points
-// more (a/40, a/80: solidus_studies/dam_break_pysph.py); docs/sph.md has the figures. The strict
+// more (a/40, a/80: solidus_studies/dam_break_pysph.py); docs/verification/sph-dam-break-cross-checks.md has the figures. The strict
 // comparison is kept below, disabled (run it with --gtest_also_run_disabled_tests), rather than
 // loosened until it passes.
 //
@@ -65,7 +65,7 @@ std::vector<std::pair<double, double>> dam_break_front(const std::filesystem::pa
 }  // namespace
 
 // At the default resolution dp = a/40 (3 200 fluid particles, ~6 s); the bounds hold at every
-// resolution charted in docs/sph.md (a/20 to a/120).
+// resolution charted in docs/verification/sph-dam-break.md (a/20 to a/120).
 TEST(SphDamBreak, SurgeFrontBetweenExperimentAndShallowWaterBound) {
   solidus::test::TempDir dir;
   const auto ZT = dam_break_front(dir.path(), 40);
@@ -111,7 +111,7 @@ std::vector<std::pair<double, double>> volume_of_fluid_front(int& cells_per_a) {
 // The default resolution against a converged independent solution of the flow (interFoam,
 // slip walls; its mean front moves by 0.1 point from a/40 to a/80 cells): within 5 % at every
 // one of its samples for T = 1-3.4, where the experiments are compared. The SPH front trails
-// it, by 4.4 % on average (at most 4.8 %) at a/40, 1.2 % at a/120 (docs/sph.md).
+// it, by 4.4 % on average (at most 4.8 %) at a/40, 1.2 % at a/120 (docs/verification/sph-dam-break-cross-checks.md).
 TEST(SphDamBreak, SurgeFrontWithinFivePercentOfVolumeOfFluidSolution) {
   int cells = 0;
   const auto vof = volume_of_fluid_front(cells);

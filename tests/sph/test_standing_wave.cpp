@@ -16,7 +16,7 @@
 // solver (OpenFOAM's interFoam, solidus_studies/standing_wave_openfoam.py) meets the theory within 0.15 % in the same
 // tank with the same measure, so the reference and the measure are sound. The damping is
 // 1.2-8 times 2 nu_art k^2 with Monaghan's nu_art = alpha c0 h / 8. SphShearStiffness, below,
-// measures one cause: the particles resist shear. docs/sph.md, "Standing wave", has the figures.
+// measures one cause: the particles resist shear. docs/verification/sph-standing-wave.md has the figures.
 // The criterion (2 %) allows for what is known to shift the period a
 // priori: the walls' position, uncertain by dp / 2 on each side (0.8 %), the compressibility,
 // g H / c0^2 = 1 %, and the nonlinear correction, of order (k A)^2 = 0.006 (Tadjbakhsh & Keller
@@ -225,7 +225,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, SphStandingWave,
 // (1 + 2 kappa)^(-1/2), from the frequency it measures.
 //
 // NOT MET, so disabled (--gtest_also_run_disabled_tests --gtest_filter='*SphShearStiffness*',
-// about 5 min on 2 threads): docs/sph.md, "Standing wave", has the figures.
+// about 5 min on 2 threads): docs/verification/sph-standing-wave.md has the figures.
 namespace {
 
 struct ShearCase {
