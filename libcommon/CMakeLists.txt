@@ -12,6 +12,7 @@ add_library(solidus_common STATIC
   io/checkpoint.cpp
   io/xdmf.cpp
   io/describe.cpp
+  cli/run_control.cpp
   cli/tool.cpp
   materials/material.cpp
   materials/enthalpy.cpp

@@ -3,6 +3,7 @@ add_executable(test_common
   test_cli.cpp
   test_interrupt.cpp
   test_materials.cpp
+  test_run_control.cpp
   test_tools.cpp
 )
 target_link_libraries(test_common PRIVATE solidus_common solidus_test_support GTest::gtest_main)
