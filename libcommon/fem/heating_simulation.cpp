@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.hpp"
-#include "core/interrupt.hpp"
-#include "core/units.hpp"
 
 namespace solidus::fem {
 
@@ -54,8 +52,6 @@ HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials:
     throw InputError(material_.source.string() + ": the material has no resistivity column (needed for Joule heating)");
   if (!(s_.dt > 0) || !(s_.dt_min > 0) || s_.dt_min > s_.dt || !std::isfinite(s_.dt))
     throw InputError("--dt and --dt-min must be finite and satisfy 0 < dt-min <= dt");
-  if (!(s_.snapshot_interval > 0) || !std::isfinite(s_.snapshot_interval))
-    throw InputError("--snapshot-interval: expected a finite time > 0 s");
   if (s_.fixed_voltage > 0) {
     if (!(s_.end_time > 0) || !std::isfinite(s_.end_time) || !std::isfinite(s_.fixed_voltage))
       throw InputError("--end-time must be positive and finite with --fixed-voltage");
@@ -67,9 +63,7 @@ HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials:
   check_probe_names(s_.probes, "--probe");
   for (const auto& [name, x] : s_.probes) probes_.push_back(locate_probe(mesh, name, x, s_.probe_tolerance, "--probe"));
 
-  if (s_.max_steps < 0) throw InputError("--max-steps must not be negative");
   dt_nominal_ = s_.dt;
-  next_snapshot_ = s_.snapshot_interval;
   t_.assign(mesh.node_count(), s_.initial_temperature);
   enthalpy0_ = conduction_.enthalpy(t_);
   for (std::size_t l = 0; l < losses_.size(); ++l) {
@@ -90,6 +84,7 @@ HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials:
   for (const auto& p : probes_) probes_series_.add_column(p.name, "K");
   energy_series_.add_column("time", "s");
   energy_series_.add_column("joule_energy", "J");
+  if (s_.coupled_heat) energy_series_.add_column("coupled_heat", "J");
   energy_series_.add_column("enthalpy_change", "J");
   for (const auto& tag : loss_tags_) energy_series_.add_column("loss_" + tag, "J");
   energy_series_.add_column("balance_error", "J");
@@ -102,6 +97,24 @@ HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials:
   control_series_.add_column("error", "K");
   control_series_.add_column("dt", "s");
   control_series_.add_column("iterations", "1");
+
+  // The initial state's row (a restore() replaces the series).
+  row_.control_temperature = control_probe_.read(mesh_, t_);
+  row_.setpoint = programme_ ? programme_->setpoint(0.0) : std::numeric_limits<double>::quiet_NaN();
+  row_.error = row_.setpoint - row_.control_temperature;
+  record(row_, StepReport{true, 0, 0.0, 0.0, 0.0, std::vector<double>(losses_.size(), 0.0), 0.0, 0.0}, 0.0);
+}
+
+double HeatingSimulation::end_time() const { return programme_ ? programme_->end_time() : s_.end_time; }
+
+double HeatingSimulation::end_tolerance() const { return 1e-9 * std::max(1.0, end_time()); }
+
+double HeatingSimulation::next_dt() const {
+  // Land on segment boundaries and the end; avoid a sliver step just before one.
+  const double boundary = programme_ ? programme_->next_boundary(time_) : end_time();
+  double dt = std::min(dt_nominal_, boundary - time_);
+  if (boundary - time_ - dt < 0.25 * dt && boundary - time_ > dt) dt = 0.5 * (boundary - time_);
+  return dt;
 }
 
 long HeatingSimulation::factorizations() const { return conduction_.factorizations() + potential_.factorizations(); }
@@ -121,19 +134,24 @@ io::Snapshot HeatingSimulation::snapshot() const {
   return s;
 }
 
-void HeatingSimulation::record(const HeatingRow& row, const StepReport& rep) {
+// `coupled` [J]: the part of rep.source that was the caller's extra nodal heat.
+void HeatingSimulation::record(const HeatingRow& row, const StepReport& rep, double coupled) {
   std::vector<double> pr{row.time, row.control_temperature};
   for (const auto& p : probes_) pr.push_back(p.read(mesh_, t_));
   probes_series_.add_row(pr);
-  joule_ += rep.source;
+  // Without the extra source the Joule energy is the step's whole source, bit for bit as before.
+  joule_ += s_.coupled_heat ? rep.source - coupled : rep.source;
+  coupled_ += coupled;
   fixed_out_ += rep.fixed_outflow;
   for (std::size_t l = 0; l < rep.loss.size(); ++l) loss_total_[loss_tag_of_[l]] += rep.loss[l];
   const double dh = conduction_.enthalpy(t_) - enthalpy0_;
   double losses = fixed_out_;
   for (double l : loss_total_) losses += l;
-  std::vector<double> er{row.time, joule_, dh};
+  std::vector<double> er{row.time, joule_};
+  if (s_.coupled_heat) er.push_back(coupled_);
+  er.push_back(dh);
   er.insert(er.end(), loss_total_.begin(), loss_total_.end());
-  er.push_back(joule_ - dh - losses);
+  er.push_back(s_.coupled_heat ? joule_ + coupled_ - dh - losses : joule_ - dh - losses);
   er.push_back(row.power);
   er.push_back(row.voltage);
   er.push_back(row.current);
@@ -142,129 +160,102 @@ void HeatingSimulation::record(const HeatingRow& row, const StepReport& rep) {
                            static_cast<double>(row.iterations)});
 }
 
-void HeatingSimulation::run(const std::function<void(const io::Snapshot&)>& on_snapshot, Progress* progress) {
-  const double end = programme_ ? programme_->end_time() : s_.end_time;
-  if (on_snapshot && step_ == 0) {
-    last_snapshot_step_ = 0;
-    last_snapshot_scheduled_ = true;
-    on_snapshot(snapshot());
-  }
-  if (step_ == 0) {
-    HeatingRow row;
-    row.control_temperature = control_probe_.read(mesh_, t_);
-    row.setpoint = programme_ ? programme_->setpoint(0.0) : std::numeric_limits<double>::quiet_NaN();
-    row.error = row.setpoint - row.control_temperature;
-    record(row, StepReport{true, 0, 0.0, 0.0, 0.0, std::vector<double>(losses_.size(), 0.0), 0.0, 0.0});
-  }
-  const double eps = 1e-9 * std::max(1.0, end);
+const HeatingRow& HeatingSimulation::advance(const std::vector<double>* extra_nodal_heat) {
+  if (extra_nodal_heat && (!s_.coupled_heat || extra_nodal_heat->size() != mesh_.node_count()))
+    throw std::invalid_argument("HeatingSimulation::advance: an extra nodal heat needs HeatingSettings::coupled_heat and one value per node");
+  double dt = next_dt();
+
+  // A step that fails for good leaves the linear solvers as it found them (below).
+  const SparseCholesky::Carry conduction_before = conduction_.carry();
+  const ElectricPotential::Carry potential_before = potential_.carry();
+
+  // 1. Potential for 1 V with sigma at T^n.
+  std::vector<double> sigma(mesh_.tet_count());
+  for (std::size_t e = 0; e < mesh_.tet_count(); ++e)
+    sigma[e] = material_.electrical_conductivity(tet_mean(mesh_, t_, e));
+  const PotentialSolution pot = potential_.solve(sigma);
+  const double g = pot.conductance;
+  const double measured = control_probe_.read(mesh_, t_);
+
+  StepReport rep;
+  HeatingRow row;
+  double coupled = 0.0;  // J over the step
   std::vector<double> t_new;
-  while (time_ < end - eps && (s_.max_steps == 0 || step_ < s_.max_steps)) {
-    throw_if_interrupted("");  // between steps: the state is that of the last completed step
-    // Land on segment boundaries and the end; avoid a sliver step just before one.
-    const double boundary = programme_ ? programme_->next_boundary(time_) : end;
-    double dt = std::min(dt_nominal_, boundary - time_);
-    if (boundary - time_ - dt < 0.25 * dt && boundary - time_ > dt) dt = 0.5 * (boundary - time_);
-    if (!programme_ && dt != dt_nominal_ && !state_before_end_) state_before_end_ = state();
-
-    // A step that fails for good leaves the linear solvers as it found them (below).
-    const SparseCholesky::Carry conduction_before = conduction_.carry();
-    const ElectricPotential::Carry potential_before = potential_.carry();
-
-    // 1. Potential for 1 V with sigma at T^n.
-    std::vector<double> sigma(mesh_.tet_count());
-    for (std::size_t e = 0; e < mesh_.tet_count(); ++e)
-      sigma[e] = material_.electrical_conductivity(tet_mean(mesh_, t_, e));
-    const PotentialSolution pot = potential_.solve(sigma);
-    const double g = pot.conductance;
-    const double measured = control_probe_.read(mesh_, t_);
-
-    StepReport rep;
-    HeatingRow row;
-    const PidController saved = pid_;
-    const double dt_nominal_before = dt_nominal_;
-    const long iterations_before = newton_iterations_;
-    for (;;) {
-      // 2. Controller.
-      double voltage = 0.0;
-      row.setpoint = std::numeric_limits<double>::quiet_NaN();
-      if (!programme_) {
-        voltage = s_.fixed_voltage;
-      } else if (programme_->power_on(time_)) {
-        // The error now (setpoint and thermocouple at t_n); the row records the setpoint at
-        // t_{n+1} against the thermocouple then.
-        row.setpoint = programme_->setpoint(time_ + dt);
-        const double u = pid_.update(programme_->setpoint(time_) - measured, measured, dt);
-        switch (s_.control_output) {
-          case ControlOutput::power: voltage = std::sqrt(u / g); break;
-          case ControlOutput::voltage: voltage = u; break;
-          case ControlOutput::current: voltage = u / g; break;
-        }
+  const PidController saved = pid_;
+  const double dt_nominal_before = dt_nominal_;
+  const long iterations_before = newton_iterations_;
+  for (;;) {
+    // 2. Controller.
+    double voltage = 0.0;
+    row.setpoint = std::numeric_limits<double>::quiet_NaN();
+    if (!programme_) {
+      voltage = s_.fixed_voltage;
+    } else if (programme_->power_on(time_)) {
+      // The error now (setpoint and thermocouple at t_n); the row records the setpoint at
+      // t_{n+1} against the thermocouple then.
+      row.setpoint = programme_->setpoint(time_ + dt);
+      const double u = pid_.update(programme_->setpoint(time_) - measured, measured, dt);
+      switch (s_.control_output) {
+        case ControlOutput::power: voltage = std::sqrt(u / g); break;
+        case ControlOutput::voltage: voltage = u; break;
+        case ControlOutput::current: voltage = u / g; break;
       }
-      voltage = std::min({voltage, s_.max_voltage, s_.max_current / g});
-      row.voltage = voltage;
-      row.current = voltage * g;
-      row.power = voltage * voltage * g;
-      std::vector<double> source(mesh_.node_count(), 0.0);
-      for (std::size_t e = 0; e < mesh_.tet_count(); ++e) {
-        const double q = 0.25 * voltage * voltage * pot.power_density[e] * geometry_.volume[e];
-        for (auto n : mesh_.tets[e]) source[n] += q;
+    }
+    voltage = std::min({voltage, s_.max_voltage, s_.max_current / g});
+    row.voltage = voltage;
+    row.current = voltage * g;
+    row.power = voltage * voltage * g;
+    std::vector<double> source(mesh_.node_count(), 0.0);
+    for (std::size_t e = 0; e < mesh_.tet_count(); ++e) {
+      const double q = 0.25 * voltage * voltage * pot.power_density[e] * geometry_.volume[e];
+      for (auto n : mesh_.tets[e]) source[n] += q;
+    }
+    if (extra_nodal_heat) {
+      // Summed as the conduction step sums its source, so that the Joule part is the rest.
+      coupled = 0.0;
+      for (std::size_t i = 0; i < source.size(); ++i) {
+        source[i] += (*extra_nodal_heat)[i];
+        coupled += dt * (*extra_nodal_heat)[i];
       }
-      // 3. Heat conduction.
-      t_new = t_;
-      rep = conduction_.step(t_, t_new, source, dt);
-      newton_iterations_ += rep.iterations;
-      if (rep.converged) break;
-      if (dt * 0.5 < s_.dt_min) {
-        // The state stays that of the last completed step, as an uninterrupted run with a
-        // smaller dt_min saw it: a resume takes this step's cuts again from the same dt and
-        // the same preconditioners.
-        pid_ = saved;
-        dt_nominal_ = dt_nominal_before;
-        newton_iterations_ = iterations_before;
-        conduction_.restore(conduction_before);
-        potential_.restore(potential_before);
-        throw RunError("heat conduction did not converge at t = " + std::to_string(time_) + " s even with dt = " +
-                       std::to_string(dt) + " s (last update " + std::to_string(rep.last_update_K) + " K)");
-      }
-      dt *= 0.5;
-      dt_nominal_ = dt;
+    }
+    // 3. Heat conduction.
+    t_new = t_;
+    rep = conduction_.step(t_, t_new, source, dt);
+    newton_iterations_ += rep.iterations;
+    if (rep.converged) break;
+    if (dt * 0.5 < s_.dt_min) {
+      // The state stays that of the last completed step, as an uninterrupted run with a
+      // smaller dt_min saw it: a resume takes this step's cuts again from the same dt and
+      // the same preconditioners.
       pid_ = saved;
+      dt_nominal_ = dt_nominal_before;
+      newton_iterations_ = iterations_before;
+      conduction_.restore(conduction_before);
+      potential_.restore(potential_before);
+      throw RunError("heat conduction did not converge at t = " + std::to_string(time_) + " s even with dt = " +
+                     std::to_string(dt) + " s (last update " + std::to_string(rep.last_update_K) + " K)");
     }
-    t_.swap(t_new);
-    time_ += dt;
-    dt_ = dt;
-    ++step_;
-    for (std::size_t e = 0; e < mesh_.tet_count(); ++e)
-      last_power_density_[e] = row.voltage * row.voltage * pot.power_density[e];
-    for (std::size_t i = 0; i < mesh_.node_count(); ++i) last_potential_[i] = row.voltage * pot.potential[i];
-    row.step = step_;
-    row.time = time_;
-    row.dt = dt;
-    row.iterations = rep.iterations;
-    row.control_temperature = control_probe_.read(mesh_, t_);
-    row.error = row.setpoint - row.control_temperature;
-    record(row, rep);
-    dt_nominal_ = std::min(s_.dt, dt_nominal_ * 1.5);  // recover after a cut
-
-    if (progress) {
-      char line[256];
-      // No setpoint (open loop, a power-off segment): no control error to show.
-      char error[40] = "";
-      if (std::isfinite(row.error)) std::snprintf(error, sizeof error, ", error %+.2f K", row.error);
-      std::snprintf(line, sizeof line, "t = %.2f / %.2f s, step %lld, dt %.3g s, control %.1f degC%s, P %.0f W",
-                    time_, end, static_cast<long long>(step_), dt, units::kelvin_to_celsius(row.control_temperature),
-                    error, row.power);
-      progress->report(line, time_ >= end - eps);
-    }
-    const bool last = time_ >= end - eps || step_ == s_.max_steps;
-    const bool scheduled = time_ >= next_snapshot_ - eps;
-    if (scheduled || last) {
-      while (next_snapshot_ <= time_ + eps) next_snapshot_ += s_.snapshot_interval;
-      last_snapshot_step_ = step_;
-      last_snapshot_scheduled_ = scheduled;
-      if (on_snapshot) on_snapshot(snapshot());
-    }
+    dt *= 0.5;
+    dt_nominal_ = dt;
+    pid_ = saved;
   }
+  t_.swap(t_new);
+  time_ += dt;
+  dt_ = dt;
+  ++step_;
+  for (std::size_t e = 0; e < mesh_.tet_count(); ++e)
+    last_power_density_[e] = row.voltage * row.voltage * pot.power_density[e];
+  for (std::size_t i = 0; i < mesh_.node_count(); ++i) last_potential_[i] = row.voltage * pot.potential[i];
+  row.step = step_;
+  row.time = time_;
+  row.dt = dt;
+  row.iterations = rep.iterations;
+  row.control_temperature = control_probe_.read(mesh_, t_);
+  row.error = row.setpoint - row.control_temperature;
+  record(row, rep, coupled);
+  dt_nominal_ = std::min(s_.dt, dt_nominal_ * 1.5);  // recover after a cut
+  row_ = row;
+  return row_;
 }
 
 io::SolverState HeatingSimulation::state() const {
@@ -273,9 +264,9 @@ io::SolverState HeatingSimulation::state() const {
   st.reals["time"] = {time_};
   st.reals["dt"] = {dt_};
   st.reals["dt_nominal"] = {dt_nominal_};
-  st.reals["next_snapshot_time"] = {next_snapshot_};
   st.reals["pid"] = {pid_.integral(), pid_.last_measurement(), pid_.primed() ? 1.0 : 0.0};
   st.reals["energy"] = {enthalpy0_, joule_, fixed_out_};
+  if (s_.coupled_heat) st.reals["coupled_heat"] = {coupled_};
   st.reals["loss_totals"] = loss_total_;
   st.reals["joule_power_density"] = last_power_density_;
   st.reals["electric_potential"] = last_potential_;
@@ -289,8 +280,6 @@ io::SolverState HeatingSimulation::state() const {
   st.integers["step"] = {step_};
   st.integers["newton_iterations"] = {newton_iterations_};
   st.integers["factorisation_stale"] = {heat.stale ? 1 : 0, pot.factor.stale ? 1 : 0};
-  // A resume removes an off-schedule last snapshot once it goes past it (superseded_snapshot()).
-  st.integers["last_snapshot"] = {last_snapshot_step_, last_snapshot_scheduled_ ? 1 : 0};
   st.text["loss_tags"] = [&] {
     std::string s;
     for (const auto& t : loss_tags_) s += (s.empty() ? "" : ",") + t;
@@ -338,11 +327,11 @@ void HeatingSimulation::restore(const io::SolverState& st, const io::Series& pro
   time_ = take(st, "time", 1, what)[0];
   dt_ = take(st, "dt", 1, what)[0];
   dt_nominal_ = take(st, "dt_nominal", 1, what)[0];
-  next_snapshot_ = take(st, "next_snapshot_time", 1, what)[0];
   const auto& pid = take(st, "pid", 3, what);
   pid_.restore(pid[0], pid[1], pid[2] != 0.0);
   const auto& energy_totals = take(st, "energy", 3, what);
   enthalpy0_ = energy_totals[0], joule_ = energy_totals[1], fixed_out_ = energy_totals[2];
+  if (s_.coupled_heat) coupled_ = take(st, "coupled_heat", 1, what)[0];
   loss_total_ = take(st, "loss_totals", loss_tags_.size(), what);
   last_power_density_ = take(st, "joule_power_density", mesh_.tet_count(), what);
   last_potential_ = take(st, "electric_potential", nodes, what);
@@ -363,15 +352,6 @@ void HeatingSimulation::restore(const io::SolverState& st, const io::Series& pro
   } catch (const RunError& e) {
     throw InputError(what + ": /state/heat/reals/potential_factorised_matrix: " + e.what());
   }
-  // States written before "last_snapshot" was recorded: keep every snapshot, as then.
-  if (auto it = st.integers.find("last_snapshot"); it != st.integers.end() && it->second.size() == 2) {
-    last_snapshot_step_ = it->second[0];
-    last_snapshot_scheduled_ = it->second[1] != 0;
-  } else {
-    last_snapshot_step_ = step_;
-    last_snapshot_scheduled_ = true;
-  }
-  superseded_snapshot_ = last_snapshot_scheduled_ ? -1 : last_snapshot_step_;
   keep_rows_until(probes, time_, probes_series_, what + " /series/probes");
   keep_rows_until(energy, time_, energy_series_, what + " /series/energy");
   keep_rows_until(control, time_, control_series_, what + " /series/control");

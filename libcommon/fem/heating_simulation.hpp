@@ -1,23 +1,25 @@
 #pragma once
 // The resistance-heating simulation in memory: electric potential -> Joule source -> enthalpy
 // heat conduction, one implicit step at a time, with the PID controller driving the control
-// thermocouple along the programme, virtual thermocouples, the energy balance and snapshots.
-// The solidus-heat stage (heating_stage.hpp) wraps it with files; tests drive it directly.
+// thermocouple along the programme, virtual thermocouples and the energy balance. Shaped like
+// deal.II's step-26: set up once, advance() one step at a time, read the state and series;
+// no files, options or snapshot schedule inside. The solidus-heat stage (heating_stage.hpp)
+// loops over it with files; the coupled solver calls advance() with its extra nodal heat;
+// tests drive it directly.
 //
 // Each step n -> n+1 (operator split, sources lagged by one step):
 //   1. sigma_e = 1/resistivity(T^n at the element mean), solve the potential for 1 V;
 //   2. the controller sets the power for the step from the error between the setpoint and
 //      the thermocouple at t_n (power, voltage or current as its output); the voltage and
 //      current limits saturate it;
-//   3. one enthalpy heat-conduction step with that Joule source; a step whose nonlinear
-//      iteration does not converge is retried with half the time step (controller restored).
+//   3. one enthalpy heat-conduction step with that Joule source (and the caller's extra nodal
+//      heat); a step whose nonlinear iteration does not converge is retried with half the
+//      time step (controller restored).
 #include <Eigen/Core>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "core/progress.hpp"
 #include "fem/boundary_losses.hpp"
 #include "fem/electric_potential.hpp"
 #include "fem/heat_conduction.hpp"
@@ -52,8 +54,9 @@ struct HeatingSettings {
   double max_current = 20000.0;          // A
   Eigen::Vector3d control_point{0.005, 0.0, 0.0625};  // m
   std::vector<std::pair<std::string, Eigen::Vector3d>> probes;
-  double snapshot_interval = 10.0;  // s; the first and last states are always kept
-  std::int64_t max_steps = 0;       // stop after this step (0: at the end); the last state is kept
+  // advance() takes an extra nodal heat source (the FE-SPH coupling): the energy series then has
+  // a coupled_heat column [J], counted in balance_error, and the state its total.
+  bool coupled_heat = false;
   double probe_tolerance = 2e-4;    // m: how far outside the faceted mesh a probe may lie
   std::string mesh_name = "the mesh";  // names the mesh (its file) in messages
 };
@@ -72,10 +75,26 @@ class HeatingSimulation {
   HeatingSimulation(const mesh::TetMesh& mesh, const materials::Material& material,
                     const materials::EnthalpyRelation& enthalpy, HeatingSettings settings);
 
-  // Runs to the end (or to max_steps); on_snapshot is called with each kept state (first,
-  // every interval, last). A step that does not converge even at dt_min throws RunError and
-  // leaves the simulation at the last completed step (state() then resumes from it).
-  void run(const std::function<void(const io::Snapshot&)>& on_snapshot, Progress* progress = nullptr);
+  // Takes one completed step: the controller, the lagged Joule source and the dt halving on a
+  // step that does not converge are inside. `extra_nodal_heat` [W per node, constant over the
+  // step] is added to the heat equation's right-hand side; null: none (only with
+  // HeatingSettings::coupled_heat may it be given, std::invalid_argument otherwise). A step that
+  // does not converge even at dt_min throws RunError and leaves the simulation exactly at the
+  // last completed step (state() then resumes from it). Returns the step's row.
+  const HeatingRow& advance(const std::vector<double>* extra_nodal_heat = nullptr);
+  // Whether the end (the programme's, or end_time open loop) is reached.
+  bool finished() const { return time_ >= end_time() - end_tolerance(); }
+  double end_time() const;
+  // How close below the end, or below a segment boundary, counts as there [s].
+  double end_tolerance() const;
+  // The step the next advance() tries first, before any halving, and the nominal step it
+  // comes from: less than that when the next step lands on a segment boundary or the end.
+  double next_dt() const;
+  double nominal_dt() const { return dt_nominal_; }
+  bool open_loop() const { return !programme_; }
+  // The current state as a snapshot: nodal temperature, liquid fraction and potential, element
+  // Joule power density, at step_count(), time(), with the last step's dt.
+  io::Snapshot snapshot() const;
 
   const std::vector<double>& temperature() const { return t_; }
   double time() const { return time_; }
@@ -85,8 +104,9 @@ class HeatingSimulation {
   const io::Series& control_series() const { return control_series_; }
   const std::vector<Probe>& probes() const { return probes_; }
   const Probe& control_probe() const { return control_probe_; }
-  // Everything the run carries from one step to the next, for a bit-exact resume: fields,
-  // clocks, controller, energy accumulators and the linear solvers' preconditioners.
+  // Everything the simulation carries from one step to the next, for a bit-exact resume:
+  // fields, clocks, controller, energy accumulators and the linear solvers' preconditioners.
+  // (The stage adds its snapshot schedule; restore() ignores keys it does not know.)
   io::SolverState state() const;
   // Continues from a state() of a run with the same mesh and settings, and from that run's
   // series (rows after the state's time are dropped). InputError, naming `what`, if the state
@@ -99,22 +119,9 @@ class HeatingSimulation {
   // Largest |error| of the control thermocouple after the first `settle` seconds of each
   // powered segment (K); NaN if there was no controlled segment.
   double max_tracking_error(double settle) const;
-  // A snapshot kept only because the run it was restored from ended there (the programme's end
-  // or --max-steps), off the snapshot schedule: its step once this run has gone past it (an
-  // uninterrupted run has no snapshot there, so the caller removes it), else -1.
-  std::int64_t superseded_snapshot() const {
-    return superseded_snapshot_ >= 0 && step_ > superseded_snapshot_ ? superseded_snapshot_ : -1;
-  }
-  // Open loop: the state() before the first step that the end time shortened (the last, or a
-  // pair split to avoid a sliver before it), if the run has come that far. A run to a later
-  // --end-time goes on from it: an uninterrupted run to that time takes the full step there.
-  const std::optional<io::SolverState>& state_before_end() const { return state_before_end_; }
-  // A resume that keeps the end carries the first part's state_before_end() on.
-  void keep_state_before_end(io::SolverState state) { state_before_end_ = std::move(state); }
 
  private:
-  io::Snapshot snapshot() const;
-  void record(const HeatingRow& row, const StepReport& rep);
+  void record(const HeatingRow& row, const StepReport& rep, double coupled);
 
   const mesh::TetMesh& mesh_;
   const materials::Material& material_;
@@ -132,14 +139,11 @@ class HeatingSimulation {
   std::vector<double> t_;
   double time_ = 0.0, dt_ = 0.0;
   double dt_nominal_ = 0.0;     // s: the step to try next (halved by a cut, recovers by 1.5x)
-  double next_snapshot_ = 0.0;  // s
   std::int64_t step_ = 0;
-  std::int64_t last_snapshot_step_ = -1;    // the last on_snapshot's step (-1: none yet)
-  bool last_snapshot_scheduled_ = true;     // ... on the schedule (first, every interval), not only as the last
-  std::int64_t superseded_snapshot_ = -1;   // see superseded_snapshot()
-  std::optional<io::SolverState> state_before_end_;  // see state_before_end()
   long newton_iterations_ = 0;
   double enthalpy0_ = 0.0, joule_ = 0.0, fixed_out_ = 0.0;
+  double coupled_ = 0.0;  // J: the extra nodal heat so far (coupled_heat)
+  HeatingRow row_;        // the last step's (or the initial state's)
   std::vector<double> loss_total_;
   std::vector<std::string> loss_tags_;          // distinct tags, in order of first loss
   std::vector<std::size_t> loss_tag_of_;        // per loss entry: index into loss_tags_

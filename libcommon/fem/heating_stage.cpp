@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
+#include "cli/run_control.hpp"
 #include "cli/tool.hpp"
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
@@ -86,14 +88,30 @@ HeatingSettings heating_settings(const HeatStageOptions& o) {
   s.control_point = cli::parse_point(o.control_point, "--control-point");
   for (const auto& p : o.probes) s.probes.push_back(parse_probe(p, "--probe"));
   check_probe_names(s.probes, "--probe");
-  s.snapshot_interval = o.snapshot_interval;
   s.mesh_name = o.input.string();
   return s;
 }
 
+namespace {
+
+// The progress line of a step. No setpoint (open loop, a power-off segment): no control error.
+std::string progress_line(const HeatingSimulation& sim, const HeatingRow& row) {
+  char error[40] = "";
+  if (std::isfinite(row.error)) std::snprintf(error, sizeof error, ", error %+.2f K", row.error);
+  char line[256];
+  std::snprintf(line, sizeof line, "t = %.2f / %.2f s, step %lld, dt %.3g s, control %.1f degC%s, P %.0f W", sim.time(),
+                sim.end_time(), static_cast<long long>(sim.step_count()), row.dt,
+                units::kelvin_to_celsius(row.control_temperature), error, row.power);
+  return line;
+}
+
+}  // namespace
+
 void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
   HeatingSettings settings = heating_settings(o);
-  settings.max_steps = o.max_steps;
+  if (!(o.snapshot_interval > 0) || !std::isfinite(o.snapshot_interval))
+    throw InputError("--snapshot-interval: expected a finite time > 0 s");
+  if (o.max_steps < 0) throw InputError("--max-steps must not be negative");
   // Before anything is written: the output must not replace an input.
   refuse_same_file(o.output, "--output", {{o.input, "--input"}, {o.material, "--material"}});
   const io::CheckpointReader in(o.input, {io::Stage::mesh});
@@ -103,6 +121,17 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
   const auto relation = material.enthalpy(materials::enthalpy_model_from_string(o.enthalpy_model));
 
   HeatingSimulation sim(mesh, material, *relation, settings);
+  cli::SnapshotSchedule schedule(o.snapshot_interval, 0, sim.end_tolerance());
+  // The state the stage writes: the simulation's and the snapshot schedule.
+  auto stage_state = [&]() {
+    io::SolverState st = sim.state();
+    schedule.save(st);
+    return st;
+  };
+  // Open loop: the state before the first step that the end time shortened (the last, or a
+  // pair split to avoid a sliver before it), once the run has come that far. A resume to a
+  // later --end-time goes on from it: an uninterrupted run to that time takes the full step there.
+  std::optional<io::SolverState> state_before_end;
   io::Header header;
   header.stage = io::Stage::heat;
   header.tool = ctx.tool.empty() ? "solidus-heat" : ctx.tool;
@@ -138,13 +167,9 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
     // Open loop: a later end goes on from the state before the steps the first end shortened,
     // as an uninterrupted run to the later end takes full steps there.
     bool later_end = false;
-    if (const auto before = cli::config_value(r.config(), "end-time"); before && o.fixed_voltage > 0) {
-      const double first_end = std::stod(*before);
-      if (o.end_time < first_end)
-        throw InputError("--end-time " + format_g(o.end_time) + " s: " + o.resume.string() + " was run to " +
-                         *before + " s; a resumed run can only go further");
-      later_end = o.end_time > first_end;
-    }
+    if (o.fixed_voltage > 0)
+      if (const auto first_end = cli::check_resumed_end_time(r.config(), o.end_time, o.resume.string()))
+        later_end = o.end_time > *first_end;
     // The run goes on on --input's mesh, and its output keeps FILE's: they must be one.
     {
       const mesh::TetMesh resumed = r.read_mesh();
@@ -153,15 +178,17 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
                          " (resume with the mesh the run was made on)");
     }
     const bool from_before_end = later_end && r.has_state("heat_before_end");
-    sim.restore(r.read_state(from_before_end ? "heat_before_end" : "heat"), r.read_series("probes"),
-                r.read_series("energy"), r.read_series("control"), o.resume.string());
+    const io::SolverState state = r.read_state(from_before_end ? "heat_before_end" : "heat");
+    sim.restore(state, r.read_series("probes"), r.read_series("energy"), r.read_series("control"), o.resume.string());
+    schedule.restore(state, sim.step_count(), o.resume.string() + ": /state/heat");
     // The state is that of the last completed step, at or after the last snapshot.
     const auto snapshots = r.steps();
     if (snapshots.empty()) throw InputError(o.resume.string() + ": /data: no snapshots to continue from");
     if (!from_before_end && sim.step_count() < snapshots.back().step)
       throw InputError(o.resume.string() + ": /state/heat is of step " + std::to_string(sim.step_count()) +
                        ", before the last snapshot (step " + std::to_string(snapshots.back().step) + ")");
-    if (!from_before_end && r.has_state("heat_before_end")) sim.keep_state_before_end(r.read_state("heat_before_end"));
+    if (!from_before_end) cli::check_resumed_max_steps(o.max_steps, sim.step_count(), o.resume.string());
+    if (!from_before_end && r.has_state("heat_before_end")) state_before_end = r.read_state("heat_before_end");
     // Snapshots beyond the restored state (those of the shortened steps) are not the
     // uninterrupted run's: gone once this run writes its first snapshot.
     for (const auto& info : snapshots)
@@ -175,47 +202,51 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
     out->write_series("probes", sim.probe_series());
     out->write_series("energy", sim.energy_series());
     out->write_series("control", sim.control_series());
-    out->write_state("heat", sim.state());
-    if (sim.state_before_end()) out->write_state("heat_before_end", *sim.state_before_end());
+    out->write_state("heat", stage_state());
+    if (state_before_end) out->write_state("heat_before_end", *state_before_end);
     else out->file().remove("/state/heat_before_end");
   };
-  std::int64_t last_snapshot_step = sim.step_count();
   // The resumed run's snapshot that an uninterrupted run does not have (the last of a run
   // stopped by --max-steps, off the schedule): gone once this run has gone past it, so that
   // the output equals the uninterrupted run's.
   auto drop_superseded_snapshot = [&]() {
-    if (const std::int64_t step = sim.superseded_snapshot(); step >= 0) out->file().remove("/data/" + std::to_string(step));
+    if (const auto step = schedule.take_superseded(sim.step_count())) out->file().remove("/data/" + std::to_string(*step));
   };
   auto drop_snapshots_beyond_state = [&]() {
     for (const std::int64_t step : beyond_state) out->file().remove("/data/" + std::to_string(step));
     beyond_state.clear();
   };
-  // From here a signal lets the run throw Interrupted between steps, or the commit finish.
+  auto keep_snapshot = [&](bool scheduled) {
+    drop_snapshots_beyond_state();
+    drop_superseded_snapshot();
+    schedule.record(sim.step_count(), sim.time(), scheduled);
+    out->write_snapshot(sim.snapshot());
+    write_series_and_state();
+    out->flush();  // a killed run's temporary file then holds every snapshot so far
+  };
+  // From here a signal lets the run stop between steps, or the commit finish.
   const CooperativeInterrupt stop_between_steps;
   try {
-    sim.run(
-        [&](const io::Snapshot& s) {
-          drop_snapshots_beyond_state();
-          drop_superseded_snapshot();
-          out->write_snapshot(s);
-          write_series_and_state();
-          out->flush();  // a killed run's temporary file then holds every snapshot so far
-          last_snapshot_step = s.step;
-        },
-        ctx.progress);
+    if (sim.step_count() == 0) keep_snapshot(true);
+    while (!sim.finished() && !cli::max_steps_reached(o.max_steps, sim.step_count())) {
+      // Between steps: the state is that of the last completed step.
+      if (const auto reason = cli::interruption()) throw Interrupted(*reason);
+      if (sim.open_loop() && sim.next_dt() != sim.nominal_dt() && !state_before_end) state_before_end = stage_state();
+      const HeatingRow& row = sim.advance();
+      if (ctx.progress) ctx.progress->report(progress_line(sim, row), sim.finished());
+      const bool last = sim.finished() || cli::max_steps_reached(o.max_steps, sim.step_count());
+      const bool scheduled = schedule.due(sim.step_count(), sim.time());
+      if (scheduled || last) keep_snapshot(scheduled);
+    }
   } catch (const RunError& e) {
     // Keep what was computed: the snapshots so far and the state of the last completed step
     // (a resume with, say, a smaller --dt-min goes on from there).
     drop_snapshots_beyond_state();
     drop_superseded_snapshot();
     write_series_and_state();
-    out->set_status(std::string("stopped: ") + e.what() + " at step " + std::to_string(sim.step_count() + 1));
-    out->commit();
-    const std::string message = std::string(e.what()) + "; " + o.output.string() + " keeps the snapshots up to step " +
-                                std::to_string(last_snapshot_step) + " and the state of step " +
-                                std::to_string(sim.step_count());
-    if (dynamic_cast<const Interrupted*>(&e)) throw Interrupted(message + " (continue with --resume " + o.output.string() + ")");
-    throw RunError(message);
+    cli::commit_stopped(*out, o.output, schedule.last_step(),
+                        {e.what(), sim.step_count() + 1, e.what(), " and the state of step " + std::to_string(sim.step_count()),
+                         dynamic_cast<const Interrupted*>(&e) != nullptr});
   }
   // The last state is always a snapshot, so the series and state are in the file already.
   drop_superseded_snapshot();

@@ -5,7 +5,9 @@
 // density snapshots, series "probes", "energy", "control", and the resume state /state/heat
 // (written with each snapshot). A step that does not converge stops the run: the checkpoint
 // is committed with its snapshots so far, status "stopped: ...", and the state of the last
-// completed step. --resume continues a run from its /state/heat.
+// completed step. --resume continues a run from its /state/heat. The stage owns the step loop
+// and the run control (snapshot schedule, stopped-run commit, resume checks:
+// cli/run_control.hpp); HeatingSimulation takes the steps.
 #include <cstdint>
 #include <filesystem>
 #include <string>

@@ -5,6 +5,7 @@ add_executable(test_fem
   test_heating_run.cpp
   test_components.cpp
   test_heat_inputs.cpp
+  test_coupled_heat.cpp
 )
 target_link_libraries(test_fem PRIVATE solidus_fem solidus_meshing solidus_test_support GTest::gtest_main)
 target_compile_definitions(test_fem PRIVATE

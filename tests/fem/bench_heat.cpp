@@ -22,7 +22,7 @@ static void BM_HeatingSteps(benchmark::State& state) {
   std::int64_t steps = 0;
   for (auto _ : state) {
     fem::HeatingSimulation sim(mesh, mat, *rel, settings);
-    sim.run(nullptr);
+    while (!sim.finished()) sim.advance();
     steps += sim.step_count();
   }
   state.counters["nodes"] = static_cast<double>(mesh.node_count());

@@ -1,6 +1,9 @@
 #pragma once
-// Constant-property materials for the verification problems (no file needed).
+// Constant-property materials for the verification problems (no file needed), and a short
+// controlled heating run on a coarse Gleeble cylinder.
+#include "fem/heating_simulation.hpp"
 #include "materials/material.hpp"
+#include "meshing/generators.hpp"
 
 namespace solidus::test {
 
@@ -21,6 +24,23 @@ inline materials::Material constant_material(double rho, double cp, double k, do
   m.density = materials::PiecewiseLinear(t, {rho, rho});
   m.resistivity = materials::PiecewiseLinear(t, {resistivity, resistivity});
   return m;
+}
+
+// The Gleeble cylinder with tetrahedra of 2.5 mm and its grips.
+inline mesh::TetMesh coarse_cylinder() {
+  meshing::CylinderSpec spec;
+  spec.element_size = 0.0025;
+  spec.grips = {{"grip_low", 0.0, 0.040}, {"grip_high", 0.085, 0.040}};
+  return meshing::make_cylinder(spec);
+}
+
+// A controlled ramp at 50 K/s to 300 degC (5.6 s) with radiation from the free span and one
+// grip contact: every part of a step (controller, Joule source, losses) at work.
+inline fem::HeatingSettings short_controlled_ramp() {
+  fem::HeatingSettings s;
+  s.programme = "ramp 50 300";
+  s.losses = {{fem::LossKind::radiation, "lateral", 0.85, 293.15}, {fem::LossKind::contact, "grip_low", 5000, 293.15}};
+  return s;
 }
 
 }  // namespace solidus::test

@@ -96,20 +96,15 @@ TEST(ElectricPotential, BoxConductanceAndJouleIdentity) {
 
 TEST(Determinism, SameResultWhateverTheThreadCount) {
   // A short controlled heating run twice, with 1 and with 2 OpenMP threads: bitwise equal.
-  meshing::CylinderSpec spec;
-  spec.element_size = 0.0025;
-  spec.grips = {{"grip_low", 0.0, 0.040}, {"grip_high", 0.085, 0.040}};
-  const auto mesh = meshing::make_cylinder(spec);
+  const auto mesh = test::coarse_cylinder();
   const auto mat = test::constant_material(7000, 700, 30, 3500, 3600, 0, 1e-6);
   const auto rel = mat.enthalpy(materials::EnthalpyModel::tabulated);
-  fem::HeatingSettings s;
-  s.programme = "ramp 50 300";
-  s.losses = {{fem::LossKind::radiation, "lateral", 0.85, 293.15}, {fem::LossKind::contact, "grip_low", 5000, 293.15}};
+  const fem::HeatingSettings s = test::short_controlled_ramp();
   std::vector<double> result[2];
   for (int threads = 1; threads <= 2; ++threads) {
     omp_set_num_threads(threads);
     fem::HeatingSimulation sim(mesh, mat, *rel, s);
-    sim.run(nullptr);
+    while (!sim.finished()) sim.advance();
     result[threads - 1] = sim.temperature();
   }
   ASSERT_EQ(result[0].size(), result[1].size());

@@ -171,7 +171,8 @@ TEST(HeatTool, FixedVoltageReportsNoControlError) {
 
 // A run stopped by --max-steps off the snapshot schedule (step 13, t = 2.6 s, snapshots every
 // 1 s) keeps a snapshot there; resumed, the output equals the uninterrupted run, which has no
-// snapshot at step 13: the resume removes it once it has gone past it.
+// snapshot at step 13: the resume removes it once it has gone past it. A resume to an earlier
+// step is refused.
 TEST(HeatTool, ResumeFromAnOffScheduleStopEqualsUninterruptedRun) {
   test::TempDir dir;
   std::string out;
@@ -187,6 +188,13 @@ TEST(HeatTool, ResumeFromAnOffScheduleStopEqualsUninterruptedRun) {
   ASSERT_EQ(test::run_command(heat(mesh, dir / "same.h5", "--max-steps 13 --resume " + (dir / "part.h5").string()), &out), 0)
       << out;
   EXPECT_EQ(io::CheckpointReader(dir / "same.h5", {io::Stage::heat}).steps().back().step, 13);
+  // To an earlier step it would go back: refused, one line, no output.
+  EXPECT_EQ(test::run_command(heat(mesh, dir / "back.h5", "--max-steps 12 --resume " + (dir / "part.h5").string()), &out), 2)
+      << out;
+  EXPECT_NE(out.find("--max-steps 12: " + (dir / "part.h5").string() + " is already at step 13; a resumed run can only go further"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "back.h5"));
   // Resumed in two legs, the second from another off-schedule stop.
   ASSERT_EQ(test::run_command(heat(mesh, dir / "leg.h5", "--max-steps 22 --resume " + (dir / "part.h5").string()), &out), 0)
       << out;

@@ -32,7 +32,7 @@ TEST(HeatingRun, EnergyBalanceAndControlTracking) {
   fem::HeatStageOptions o;  // the stage's defaults: radiation, grip contact, PID on power
   const auto settings = fem::heating_settings(o);
   fem::HeatingSimulation sim(mesh, mat, *rel, settings);
-  sim.run(nullptr);
+  while (!sim.finished()) sim.advance();
   const auto& e = sim.energy_series();
   const double joule = e.column("joule_energy").back();
   const double dh = e.column("enthalpy_change").back();

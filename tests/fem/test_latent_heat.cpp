@@ -45,7 +45,7 @@ void run(materials::EnthalpyModel model, const char* name) {
   s.electrode_low = "x_low";
   s.control_point = {0.005, 0.0025, 0.0025};
   fem::HeatingSimulation sim(mesh, mat, *rel, s);
-  sim.run(nullptr);
+  while (!sim.finished()) sim.advance();
   const double volume = 0.010 * 0.005 * 0.005;
   const double power = s.fixed_voltage * s.fixed_voltage * (1 / resistivity) * (0.005 * 0.005) / 0.010;
   const double t_s = rho * cp * (ts - 1500.0) * volume / power;
