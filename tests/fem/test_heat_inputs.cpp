@@ -208,6 +208,33 @@ TEST(HeatTool, ResumeFromAnOffScheduleStopEqualsUninterruptedRun) {
   }
 }
 
+// A run that stops in its first step (one Newton iteration cannot converge) keeps the state of
+// step 0; resumed with workable settings it equals the uninterrupted run, with one series row
+// per step and the first. (h5diff exits 0 on datasets of other lengths, "not comparable": the
+// row counts are checked on their own.)
+TEST(HeatTool, ResumeFromAStopInTheFirstStepEqualsUninterruptedRun) {
+  test::TempDir dir;
+  std::string out;
+  const auto mesh = dir / "mesh.h5";
+  make_mesh(mesh);
+  auto open_loop = [&](const std::filesystem::path& output, const std::string& extra) {
+    return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + output.string() + " --material " +
+           SOLIDUS_C45_FILE + " --fixed-voltage 1.5 --end-time 2 --snapshot-interval 1 " + extra;
+  };
+  ASSERT_EQ(test::run_command(open_loop(dir / "whole.h5", ""), &out), 0) << out;
+  EXPECT_EQ(test::run_command(open_loop(dir / "stopped.h5", "--newton-max-iterations 1 --dt-min 0.2"), &out), 1) << out;
+  EXPECT_NE(out.find("keeps the snapshots up to step 0 and the state of step 0"), std::string::npos) << out;
+  ASSERT_EQ(test::run_command(open_loop(dir / "resumed.h5", "--resume " + (dir / "stopped.h5").string()), &out), 0) << out;
+  for (const char* object : {"/data", "/series", "/state"})
+    EXPECT_EQ(test::h5diff(dir / "whole.h5", dir / "resumed.h5", object, &out), 0) << object << ": " << out;
+  io::CheckpointReader whole(dir / "whole.h5", {io::Stage::heat}), resumed(dir / "resumed.h5", {io::Stage::heat});
+  const auto steps = whole.read_state("heat").integers.at("step").front();
+  for (const char* series : {"probes", "energy", "control"}) {
+    EXPECT_EQ(whole.read_series(series).rows(), std::size_t(steps) + 1) << series;
+    EXPECT_EQ(resumed.read_series(series).rows(), std::size_t(steps) + 1) << series;
+  }
+}
+
 // Open loop (--fixed-voltage) to an --end-time off the --dt grid: the last steps are shortened
 // to land there (0.9 -> 1.0 s with dt 0.3 s; 0.6 -> 0.775 -> 0.95 s, split to avoid a sliver).
 // Resumed to a later end, the run goes on from before those steps, as the uninterrupted run,
