@@ -34,6 +34,11 @@ std::string heat(const std::filesystem::path& mesh, const std::filesystem::path&
   return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + out.string() + " --material " + material +
          " --programme 'ramp 50 300; hold 2' --snapshot-interval 1 " + extra;
 }
+// The same mesh open loop at 1.5 V, a snapshot every second, with `extra` options.
+std::string open_loop_heat(const std::filesystem::path& mesh, const std::filesystem::path& out, const std::string& extra) {
+  return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + out.string() + " --material " +
+         SOLIDUS_C45_FILE + " --fixed-voltage 1.5 --snapshot-interval 1 " + extra;
+}
 
 // heating_settings' InputError message for options `o`, or "(no error)".
 std::string settings_error(const fem::HeatStageOptions& o) {
@@ -218,8 +223,7 @@ TEST(HeatTool, ResumeFromAStopInTheFirstStepEqualsUninterruptedRun) {
   const auto mesh = dir / "mesh.h5";
   make_mesh(mesh);
   auto open_loop = [&](const std::filesystem::path& output, const std::string& extra) {
-    return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + output.string() + " --material " +
-           SOLIDUS_C45_FILE + " --fixed-voltage 1.5 --end-time 2 --snapshot-interval 1 " + extra;
+    return open_loop_heat(mesh, output, "--end-time 2 " + extra);
   };
   ASSERT_EQ(test::run_command(open_loop(dir / "whole.h5", ""), &out), 0) << out;
   EXPECT_EQ(test::run_command(open_loop(dir / "stopped.h5", "--newton-max-iterations 1 --dt-min 0.2"), &out), 1) << out;
@@ -245,8 +249,7 @@ TEST(HeatTool, LaterEndTimeEqualsUninterruptedRun) {
   const auto mesh = dir / "mesh.h5";
   make_mesh(mesh);
   auto open_loop = [&](const std::filesystem::path& output, const std::string& extra) {
-    return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + output.string() + " --material " +
-           SOLIDUS_C45_FILE + " --fixed-voltage 1.5 --dt 0.3 --snapshot-interval 1 " + extra;
+    return open_loop_heat(mesh, output, "--dt 0.3 " + extra);
   };
   const std::string whole = (dir / "whole.h5").string();
   ASSERT_EQ(test::run_command(open_loop(whole, "--end-time 3"), &out), 0) << out;
