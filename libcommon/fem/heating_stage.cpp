@@ -187,7 +187,7 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
     if (!from_before_end && sim.step_count() < snapshots.back().step)
       throw InputError(o.resume.string() + ": /state/heat is of step " + std::to_string(sim.step_count()) +
                        ", before the last snapshot (step " + std::to_string(snapshots.back().step) + ")");
-    if (!from_before_end) cli::check_resumed_max_steps(o.max_steps, sim.step_count(), o.resume.string());
+    cli::check_resumed_max_steps(o.max_steps, sim.step_count(), o.resume.string());
     if (!from_before_end && r.has_state("heat_before_end")) state_before_end = r.read_state("heat_before_end");
     // Snapshots beyond the restored state (those of the shortened steps) are not the
     // uninterrupted run's: gone once this run writes its first snapshot.
