@@ -1,20 +1,27 @@
 #pragma once
 // Run control shared by the stages that step in time (solidus-heat, solidus-sph): when a
 // snapshot is kept, how a run that stops early is committed and reported, and what a --resume
-// must agree with. The physics solvers know none of it; a stage's loop reads:
+// must agree with. The physics solvers know none of it; a stage's loop reads (fem/heating_stage.cpp):
 //
 //   cli::SnapshotSchedule schedule(o.snapshot_interval, o.snapshot_every);
-//   if (resumed) schedule.restore(state, state_step, file); else keep(first state), schedule.record(0, 0.0, true);
-//   while (!solver_finished && !cli::max_steps_reached(o.max_steps, step)) {
-//     if (const auto reason = cli::interruption()) commit_stopped(..., {*reason, ..., true});
-//     ... one step ...
-//     const bool scheduled = schedule.due(step, time), last = ...;
-//     if (scheduled || last) {
-//       if (const auto old = schedule.take_superseded(step)) remove snapshot *old;
-//       schedule.record(step, time, scheduled);
-//       write the snapshot, and the state with schedule.save(state);
-//     }
+//   if (resuming) {
+//     cli::check_resumed_options(stored_config, ctx.config, {"output", "resume", "end-time", ...}, file);
+//     cli::check_resumed_end_time(stored_config, o.end_time, file);
+//     ... restore the solver ...; schedule.restore(state, step, file + ": /state/<stage>");
+//     cli::check_resumed_max_steps(o.max_steps, step, file);
+//   } else {
+//     keep_snapshot(true);                    // the first state
 //   }
+//   while (!finished && !cli::max_steps_reached(o.max_steps, step)) {
+//     if (const auto reason = cli::interruption())
+//       cli::commit_stopped(writer, o.output, schedule.last_step(), {*reason, step, *reason, "", true});
+//     ... one step (on a failure: commit_stopped with interrupted = false) ...
+//     const bool scheduled = schedule.due(step, time), last = finished || cli::max_steps_reached(...);
+//     if (scheduled || last) keep_snapshot(scheduled);
+//   }
+// where keep_snapshot(scheduled) removes schedule.take_superseded(step) from the output, calls
+// schedule.record(step, time, scheduled), writes the snapshot and the state with
+// schedule.save(state).
 #include <cstdint>
 #include <filesystem>
 #include <optional>
