@@ -34,6 +34,11 @@ std::string heat(const std::filesystem::path& mesh, const std::filesystem::path&
   return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + out.string() + " --material " + material +
          " --programme 'ramp 50 300; hold 2' --snapshot-interval 1 " + extra;
 }
+// The same mesh open loop at 1.5 V, a snapshot every second, with `extra` options.
+std::string open_loop_heat(const std::filesystem::path& mesh, const std::filesystem::path& out, const std::string& extra) {
+  return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + out.string() + " --material " +
+         SOLIDUS_C45_FILE + " --fixed-voltage 1.5 --snapshot-interval 1 " + extra;
+}
 
 // heating_settings' InputError message for options `o`, or "(no error)".
 std::string settings_error(const fem::HeatStageOptions& o) {
@@ -171,7 +176,8 @@ TEST(HeatTool, FixedVoltageReportsNoControlError) {
 
 // A run stopped by --max-steps off the snapshot schedule (step 13, t = 2.6 s, snapshots every
 // 1 s) keeps a snapshot there; resumed, the output equals the uninterrupted run, which has no
-// snapshot at step 13: the resume removes it once it has gone past it.
+// snapshot at step 13: the resume removes it once it has gone past it. A resume to an earlier
+// step is refused.
 TEST(HeatTool, ResumeFromAnOffScheduleStopEqualsUninterruptedRun) {
   test::TempDir dir;
   std::string out;
@@ -187,6 +193,13 @@ TEST(HeatTool, ResumeFromAnOffScheduleStopEqualsUninterruptedRun) {
   ASSERT_EQ(test::run_command(heat(mesh, dir / "same.h5", "--max-steps 13 --resume " + (dir / "part.h5").string()), &out), 0)
       << out;
   EXPECT_EQ(io::CheckpointReader(dir / "same.h5", {io::Stage::heat}).steps().back().step, 13);
+  // To an earlier step it would go back: refused, one line, no output.
+  EXPECT_EQ(test::run_command(heat(mesh, dir / "back.h5", "--max-steps 12 --resume " + (dir / "part.h5").string()), &out), 2)
+      << out;
+  EXPECT_NE(out.find("--max-steps 12: " + (dir / "part.h5").string() + " is already at step 13; a resumed run can only go further"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "back.h5"));
   // Resumed in two legs, the second from another off-schedule stop.
   ASSERT_EQ(test::run_command(heat(mesh, dir / "leg.h5", "--max-steps 22 --resume " + (dir / "part.h5").string()), &out), 0)
       << out;
@@ -200,6 +213,32 @@ TEST(HeatTool, ResumeFromAnOffScheduleStopEqualsUninterruptedRun) {
   }
 }
 
+// A run that stops in its first step (one Newton iteration cannot converge) keeps the state of
+// step 0; resumed with workable settings it equals the uninterrupted run, with one series row
+// per step and the first. (h5diff exits 0 on datasets of other lengths, "not comparable": the
+// row counts are checked on their own.)
+TEST(HeatTool, ResumeFromAStopInTheFirstStepEqualsUninterruptedRun) {
+  test::TempDir dir;
+  std::string out;
+  const auto mesh = dir / "mesh.h5";
+  make_mesh(mesh);
+  auto open_loop = [&](const std::filesystem::path& output, const std::string& extra) {
+    return open_loop_heat(mesh, output, "--end-time 2 " + extra);
+  };
+  ASSERT_EQ(test::run_command(open_loop(dir / "whole.h5", ""), &out), 0) << out;
+  EXPECT_EQ(test::run_command(open_loop(dir / "stopped.h5", "--newton-max-iterations 1 --dt-min 0.2"), &out), 1) << out;
+  EXPECT_NE(out.find("keeps the snapshots up to step 0 and the state of step 0"), std::string::npos) << out;
+  ASSERT_EQ(test::run_command(open_loop(dir / "resumed.h5", "--resume " + (dir / "stopped.h5").string()), &out), 0) << out;
+  for (const char* object : {"/data", "/series", "/state"})
+    EXPECT_EQ(test::h5diff(dir / "whole.h5", dir / "resumed.h5", object, &out), 0) << object << ": " << out;
+  io::CheckpointReader whole(dir / "whole.h5", {io::Stage::heat}), resumed(dir / "resumed.h5", {io::Stage::heat});
+  const auto steps = whole.read_state("heat").integers.at("step").front();
+  for (const char* series : {"probes", "energy", "control"}) {
+    EXPECT_EQ(whole.read_series(series).rows(), std::size_t(steps) + 1) << series;
+    EXPECT_EQ(resumed.read_series(series).rows(), std::size_t(steps) + 1) << series;
+  }
+}
+
 // Open loop (--fixed-voltage) to an --end-time off the --dt grid: the last steps are shortened
 // to land there (0.9 -> 1.0 s with dt 0.3 s; 0.6 -> 0.775 -> 0.95 s, split to avoid a sliver).
 // Resumed to a later end, the run goes on from before those steps, as the uninterrupted run,
@@ -210,8 +249,7 @@ TEST(HeatTool, LaterEndTimeEqualsUninterruptedRun) {
   const auto mesh = dir / "mesh.h5";
   make_mesh(mesh);
   auto open_loop = [&](const std::filesystem::path& output, const std::string& extra) {
-    return std::string(SOLIDUS_HEAT_EXE) + " -q -i " + mesh.string() + " -o " + output.string() + " --material " +
-           SOLIDUS_C45_FILE + " --fixed-voltage 1.5 --dt 0.3 --snapshot-interval 1 " + extra;
+    return open_loop_heat(mesh, output, "--dt 0.3 " + extra);
   };
   const std::string whole = (dir / "whole.h5").string();
   ASSERT_EQ(test::run_command(open_loop(whole, "--end-time 3"), &out), 0) << out;
