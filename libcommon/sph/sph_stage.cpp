@@ -16,6 +16,7 @@
 #include "core/format.hpp"
 #include "core/interrupt.hpp"
 #include "core/units.hpp"
+#include "cli/run_control.hpp"
 #include "io/checkpoint.hpp"
 #include "sph/flow_rates.hpp"
 #include "sph/particle_io.hpp"
@@ -31,11 +32,10 @@ std::vector<std::string> run_columns() {
           "min_density", "max_density"};
 }
 
-io::SolverState solver_state(const FlowSolver& solver, double next_snapshot_time) {
+io::SolverState solver_state(const FlowSolver& solver) {
   io::SolverState st;
   save_state(solver.particles(), st);
   st.reals["time"] = {solver.time()};
-  st.reals["next_snapshot_time"] = {next_snapshot_time};
   st.integers["step"] = {solver.step()};
   st.text["layout"] = "memory order of the solver (particle order for bit-exact resume)";
   // The build of the pair loop that made this state: a resume with another differs in the last bits.
@@ -80,12 +80,10 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   std::unique_ptr<io::CheckpointWriter> writer;
   io::Series series;
   std::int64_t step = 0;
-  double time = 0.0, next_snapshot_time = 0.0;
-  // A snapshot the first part of a resumed run wrote only because it ended there, off the
-  // snapshot schedule: an uninterrupted run does not have it. It goes when the next one is
-  // written, so that a finished run equals the uninterrupted one, and a run that stops before
-  // keeps it as its last good snapshot.
-  std::int64_t superseded_snapshot = -1;
+  double time = 0.0;
+  // Every --snapshot-interval and --snapshot-every, the first and the last state; a resumed
+  // run removes the first part's last snapshot if that was off the schedule.
+  cli::SnapshotSchedule schedule(o.snapshot_interval, o.snapshot_every);
   if (!o.resume.empty()) {
     io::CheckpointReader r(o.resume, {io::Stage::sph});
     if (!r.has_state("sph")) throw InputError(o.resume.string() + ": no /state/sph to resume from");
@@ -95,9 +93,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
                                {"output", "resume", "end-time", "max-steps", "threads", "timing", "pair-loop",
                                 "quiet", "debug"},
                                o.resume.string());
-    if (const auto before = cli::config_value(r.config(), "end-time"); before && o.end_time < std::stod(*before))
-      throw InputError("--end-time " + format_g(o.end_time) + " s: " + o.resume.string() + " was run to " + *before +
-                       " s; a resumed run can only go further");
+    cli::check_resumed_end_time(r.config(), o.end_time, o.resume.string());
     const io::SolverState st = r.read_state("sph");
     const auto ids = take(st.integers, "id", 0, o.resume);
     if (ids.size() != n)
@@ -119,17 +115,15 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
                      header.tool.c_str(), o.resume.string().c_str(), it->second.c_str(), to_string(build).c_str());
     }
     time = take(st.reals, "time", 1, o.resume)[0];
-    next_snapshot_time = take(st.reals, "next_snapshot_time", 1, o.resume)[0];
     step = take(st.integers, "step", 1, o.resume)[0];
+    schedule.restore(st, step, o.resume.string() + ": /state/sph");
     // The state is written with each snapshot: it is the last one's.
     if (const auto last = r.steps(); last.empty() || last.back().step != step || !(last.back().time == time))
       throw InputError(o.resume.string() + ": /state/sph is of step " + std::to_string(step) + ", t = " + format_g(time) +
                        " s, not of the last snapshot (" +
                        (last.empty() ? std::string("none") : "step " + std::to_string(last.back().step)) +
                        "); not a state solidus-sph wrote");
-    if (o.max_steps > 0 && o.max_steps < step)
-      throw InputError("--max-steps " + std::to_string(o.max_steps) + ": " + o.resume.string() + " is already at step " +
-                       std::to_string(step) + "; a resumed run can only go further");
+    cli::check_resumed_max_steps(o.max_steps, step, o.resume.string());
     // The series up to the resumed step (a stopped run may have rows beyond its last snapshot).
     const auto names = r.series_names();
     if (std::find(names.begin(), names.end(), "run") != names.end()) {
@@ -144,9 +138,6 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
       }
     }
     writer = io::CheckpointWriter::append(o.resume, o.output, header);
-    if (auto it = st.integers.find("last_snapshot_scheduled"); it != st.integers.end() && !it->second.empty() &&
-                                                               it->second[0] == 0)
-      superseded_snapshot = step;
   } else {
     writer = std::make_unique<io::CheckpointWriter>(o.output, header);
   }
@@ -172,16 +163,16 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   FlowSolver solver = solver_of();
   const std::string species = setup.species;
   auto write_snapshot = [&](double dt, bool scheduled) {
-    if (superseded_snapshot >= 0) writer->file().remove("/data/" + std::to_string(superseded_snapshot));
-    superseded_snapshot = -1;
+    if (const auto old = schedule.take_superseded(solver.step())) writer->file().remove("/data/" + std::to_string(*old));
+    schedule.record(solver.step(), solver.time(), scheduled);
     io::Snapshot snap;
     snap.step = solver.step();
     snap.time = solver.time();
     snap.dt = dt;
     snap.particles.emplace(species, snapshot_particles(solver.particles(), solver.settings().terms.h, solver.settings().eos));
     writer->write_snapshot(snap);
-    io::SolverState state = solver_state(solver, next_snapshot_time);
-    state.integers["last_snapshot_scheduled"] = {scheduled ? 1 : 0};
+    io::SolverState state = solver_state(solver);
+    schedule.save(state);
     writer->write_state("sph", state);
     writer->write_series("run", series);
     writer->flush();
@@ -192,14 +183,6 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
                     s.max_speed, r.force_evaluations ? double(pairs) / (double(r.force_evaluations) * double(n)) : 0.0,
                     s.min_density, s.max_density});
   };
-  auto snapshot_due = [&]() {
-    if (o.snapshot_every > 0 && solver.step() % o.snapshot_every == 0) return true;
-    return o.snapshot_interval > 0.0 && solver.time() >= next_snapshot_time;
-  };
-  auto advance_snapshot_clock = [&]() {
-    if (o.snapshot_interval > 0.0)
-      while (next_snapshot_time <= solver.time()) next_snapshot_time += o.snapshot_interval;
-  };
 
   SphRunSummary sum;
   sum.particles = n;
@@ -208,49 +191,35 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     if (auto bad = solver.check()) throw InputError(particles_from + "initial state: " + bad->message);
     StepReport r0;
     add_row(r0, 0);
-    advance_snapshot_clock();
     write_snapshot(0.0, true);
   }
-  std::int64_t last_snapshot_step = solver.step();
   // Keeps the snapshots so far (and the state of the last one, for --resume) under a status
-  // saying why the run stopped.
-  auto commit_stopped = [&](const std::string& reason) {
+  // saying why the run stopped, and throws the tool's one-line report.
+  auto stop = [&](const std::string& reason, const std::string& message, bool interrupted) {
     writer->write_series("run", series);
-    writer->set_status("stopped: " + reason + " at step " + std::to_string(solver.step()));
-    writer->commit();
-    return "; " + o.output.string() + " keeps the snapshots up to step " + std::to_string(last_snapshot_step);
+    cli::commit_stopped(*writer, o.output, schedule.last_step(), {reason, solver.step(), message, "", interrupted});
   };
   const auto t0 = std::chrono::steady_clock::now();
   StepReport report;
   // From here a signal lets the loop stop between steps, or the final commit finish.
   const CooperativeInterrupt stop_between_steps;
-  while (solver.time() < o.end_time && (o.max_steps == 0 || solver.step() < o.max_steps)) {
-    if (interrupt_requested()) {
-      const std::string reason = std::string("interrupted by ") + signal_name(interrupt_signal());
-      throw Interrupted(reason + " at step " + std::to_string(solver.step()) + ", t = " + format_g(solver.time()) +
-                        " s" + commit_stopped(reason) + " (continue with --resume " + o.output.string() + ")");
-    }
-    auto bad = solver.advance(report);
-    if (bad) throw RunError(bad->message + commit_stopped(bad->criterion));
+  while (solver.time() < o.end_time && !cli::max_steps_reached(o.max_steps, solver.step())) {
+    if (const auto reason = cli::interruption())
+      stop(*reason, *reason + " at step " + std::to_string(solver.step()) + ", t = " + format_g(solver.time()) + " s",
+           true);
+    if (const auto bad = solver.advance(report)) stop(bad->criterion, bad->message, false);
     ++sum.steps;
     sum.pairs += report.pairs;
     sum.force_evaluations += report.force_evaluations;
     ++sum.binding_counts[int(report.binding)];
     if (solver.step() % o.series_every == 0) add_row(report, report.pairs);
-    if (snapshot_due()) {
-      advance_snapshot_clock();
-      write_snapshot(report.dt, true);
-      last_snapshot_step = solver.step();
-    }
+    if (schedule.due(solver.step(), solver.time())) write_snapshot(report.dt, true);
     if (ctx.progress && ctx.progress->due())
       ctx.progress->report("step " + std::to_string(solver.step()) + ", t = " + format_g(solver.time()) +
                            " s, dt = " + format_g(report.dt) + " s (" + to_string(report.binding) + ")");
   }
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (last_snapshot_step != solver.step()) {
-    advance_snapshot_clock();
-    write_snapshot(report.dt, false);  // the end of the run, off the schedule
-  }
+  if (schedule.last_step() != solver.step()) write_snapshot(report.dt, false);  // the end, off the schedule
   sum.final_step = solver.step();
   sum.final_time = solver.time();
   writer->commit();

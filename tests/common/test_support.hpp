@@ -44,10 +44,15 @@ inline int run_command(const std::string& cmd, std::string* output = nullptr) {
 }
 
 // h5diff of one object (group or dataset) in two files: 0 when equal, 1 when they differ
-// (the differences in *output).
+// (the differences in *output). h5diff itself exits 0 on datasets it cannot compare (other
+// lengths, ranks or types: "Some objects are not comparable"), which is a difference here.
 inline int h5diff(const std::filesystem::path& a, const std::filesystem::path& b, const std::string& object,
                   std::string* output = nullptr) {
-  return run_command("h5diff " + a.string() + " " + b.string() + " " + object + " " + object, output);
+  std::string out;
+  int status = run_command("h5diff -c " + a.string() + " " + b.string() + " " + object + " " + object, &out);
+  if (status == 0 && out.find("not comparable") != std::string::npos) status = 1;
+  if (output) *output = out;
+  return status;
 }
 
 // Starts args[0] with the arguments, signals at their default (a test runner started in the
