@@ -1,16 +1,17 @@
 #include "sph/flow_rates.hpp"
 
-#include "core/error.hpp"
+#include <algorithm>
 
-#define SOLIDUS_SPH_LANES 4
-#include "sph/flow_rates_impl.hpp"
+#include "core/error.hpp"
+#include "sph/pair_terms/entry_points.hpp"
 
 namespace solidus::sph {
 
 void PairView::resize(std::size_t n) {
   // Padded past the last particle: the pair loop's last block of a row may read up to
   // padding - 1 entries beyond it (masked off). Finite values there keep masked lanes finite.
-  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &p_over_rho2, &mass, &sound_speed, &fluid})
+  for (auto* a : {&x, &y, &z, &vx, &vy, &vz, &p_over_rho2, &mass, &sound_speed, &fluid, &nu, &temperature,
+                  &conductivity})
     a->resize(n + padding, 0.0f);
   rho.resize(n + padding, 1.0f);
   gathers.resize(n, 1);
@@ -18,6 +19,11 @@ void PairView::resize(std::size_t n) {
 
 void FlowRates::resize(std::size_t n) {
   for (auto* a : {&ax, &ay, &az, &drho, &visc_max}) a->resize(n);
+  neighbours.resize(n);
+}
+
+void HeatRates::resize(std::size_t n) {
+  dh_dt.resize(n);
   neighbours.resize(n);
 }
 
@@ -89,24 +95,64 @@ void Movers::build(const CellList& cells, const PairView& all) {
     view.x[q] = all.x[k], view.y[q] = all.y[k], view.z[q] = all.z[k];
     view.vx[q] = all.vx[k], view.vy[q] = all.vy[k], view.vz[q] = all.vz[k];
     view.rho[q] = all.rho[k], view.p_over_rho2[q] = all.p_over_rho2[k], view.mass[q] = all.mass[k];
-    view.sound_speed[q] = all.sound_speed[k], view.fluid[q] = all.fluid[k];
+    view.sound_speed[q] = all.sound_speed[k], view.fluid[q] = all.fluid[k], view.nu[q] = all.nu[k];
+    view.temperature[q] = all.temperature[k], view.conductivity[q] = all.conductivity[k];
   }
 }
 
-void compute_flow_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
-                        FlowRates& rates, Movers& movers) {
-  const PairLoopBuild build = config.build;
-  if (!pair_loop_build_supported(build))
-    throw InputError("pair loop: the " + to_string(build) + " build does not run on this processor");
+namespace {
+
+// Calls `call.template operator()<B>()` for the build B that `b` names, after checking that this
+// processor runs it and that the view covers the cell list.
+template <class Call>
+void in_build(PairLoopBuild b, const CellList& cells, const PairView& view, Call&& call) {
+  if (!pair_loop_build_supported(b))
+    throw InputError("pair loop: the " + to_string(b) + " build does not run on this processor");
   if (view.x.size() < cells.order.size() + PairView::padding)
     throw RunError("pair loop: the particle view holds fewer entries than the cell list needs");
-  rates.resize(cells.order.size());
-  movers.build(cells, view);
 #if defined(__x86_64__) && defined(SOLIDUS_SPH_X86_BUILDS)
-  if (build == PairLoopBuild::avx512) return compute_flow_rates_avx512(config, cells, view, movers, rates);
-  if (build == PairLoopBuild::avx2) return compute_flow_rates_avx2(config, cells, view, movers, rates);
+  if (b == PairLoopBuild::avx512) return call.template operator()<PairLoopBuild::avx512>();
+  if (b == PairLoopBuild::avx2) return call.template operator()<PairLoopBuild::avx2>();
 #endif
-  compute_in_this_build(config, cells, view, movers, rates);
+  call.template operator()<PairLoopBuild::baseline>();
+}
+
+// The Morris term is listed only when some particle has a viscosity.
+bool some_viscosity(const CellList& cells, const PairView& view) {
+  const auto end = view.nu.begin() + std::ptrdiff_t(cells.order.size());
+  return std::any_of(view.nu.begin(), end, [](float nu) { return nu > 0.0f; });
+}
+
+}  // namespace
+
+void compute_flow_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
+                        FlowRates& rates, Movers& movers) {
+  in_build(config.build, cells, view, [&]<PairLoopBuild B>() {
+    rates.resize(cells.order.size());
+    movers.build(cells, view);
+    flow_rates_in<B>(config, some_viscosity(cells, view), cells, view, movers, rates);
+  });
+}
+
+std::int64_t compute_heat_rates(const PairLoopConfig& config, const CellList& cells, const PairView& view,
+                                HeatRates& heat) {
+  in_build(config.build, cells, view, [&]<PairLoopBuild B>() {
+    heat.resize(cells.order.size());
+    heat_rates_in<B>(config, cells, view, heat);
+  });
+  std::int64_t pairs = 0;
+  for (const std::int32_t c : heat.neighbours) pairs += c;
+  return pairs;
+}
+
+void compute_flow_and_heat_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
+                                 FlowRates& rates, HeatRates& heat, Movers& movers) {
+  in_build(config.build, cells, view, [&]<PairLoopBuild B>() {
+    rates.resize(cells.order.size());
+    heat.resize(cells.order.size());
+    movers.build(cells, view);
+    flow_and_heat_rates_in<B>(config, some_viscosity(cells, view), cells, view, movers, rates, heat);
+  });
 }
 
 }  // namespace solidus::sph

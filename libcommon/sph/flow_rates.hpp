@@ -1,15 +1,17 @@
 #pragma once
-/// @brief The rates of weakly compressible flow for every particle, from one pass of the pair
-/// loop over a cell-ordered float copy of the state:
+/// @brief The rates of weakly compressible flow, and of heat conduction, for every particle, from
+/// one pass of the pair loop over a cell-ordered float copy of the state. Each term is a piece of
+/// pair_terms/ composed from a list (pair_terms/compose.hpp):
 ///  - continuity (seed Eq. 4):  drho_i/dt = sum_j m_j v_ij . grad_i W_ij  (all particles);
 ///  - momentum (seed Eq. 5, with the densities the seed's typesetting lost):
 ///      dv_i/dt = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij + g  (fluid only:
 ///      dynamic boundary particles, Crespo et al. 2007, solve continuity and the equation of
 ///      state but not momentum);
-///  - optional Morris laminar viscosity and density diffusion (viscosity.hpp,
-///    density_diffusion.hpp);
+///  - optional Morris laminar viscosity with a per-particle nu and density diffusion
+///    (viscosity.hpp, density_diffusion.hpp);
 ///  - per particle, the neighbour count and max_j |h v_ij . r_ij / (r^2 + eta^2)| for the
-///    acoustic-viscous time-step criterion.
+///    acoustic-viscous time-step criterion;
+///  - heat conduction (seed Eq. 8, pair_terms/heat_conduction.hpp), alone or with the flow.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -27,6 +29,12 @@ struct PairView {
   /// Entries past the last particle in every float array (at least the widest block, 16).
   static constexpr std::size_t padding = 16;
   std::vector<float> x, y, z, vx, vy, vz, rho, p_over_rho2, mass, sound_speed, fluid;
+  std::vector<float> nu;  // kinematic viscosity, m^2/s (the Morris term is listed when some nu > 0)
+  // Heat conduction: the temperature minus an offset the caller chooses (only differences
+  // enter; with the evaluation's minimum, or a reference within ~100 K, float keeps ~1e-5 K
+  // where T itself, ~1800 K, would keep 1.2e-4 K), K; the conductivity k, W/(m K) (0: the
+  // particle does not conduct).
+  std::vector<float> temperature, conductivity;
   // 0 for a boundary particle with neither fluid nor moving particles within its support: all
   // its pair terms are exactly zero (v_ij = 0 between fixed walls), so the loop skips it.
   std::vector<std::uint8_t> gathers;
@@ -54,6 +62,14 @@ struct FlowRates {
   void resize(std::size_t n);
 };
 
+/// Heat conduction's rates in cell order: dH/dt, W/kg (H the specific enthalpy), and the pairs
+/// each particle gathered in a heat-only evaluation (with the flow: FlowRates::neighbours).
+struct HeatRates {
+  std::vector<float> dh_dt;
+  std::vector<std::int32_t> neighbours;
+  void resize(std::size_t n);
+};
+
 /// The builds of the pair loop: the same source compiled for SSE2 (4 float lanes, any x86-64),
 /// AVX2 + FMA (8) and AVX-512 F/VL/DQ/BW (16). They differ in the last bits (lane count, fused
 /// multiply-add); each is the same for any thread count.
@@ -67,14 +83,11 @@ PairLoopBuild pair_loop_build();
 /// this processor cannot run the build named.
 PairLoopBuild pair_loop_build_from_string(const std::string& s);
 
-struct FlowTermsConfig {
+/// What every evaluation of the pair loop needs: the geometry, the grid and the build.
+struct PairLoopConfig {
   int dim = 3;
   KernelType kernel = KernelType::wendland_c2;
   double h = 0.01;  // m
-  ArtificialViscosity artificial;
-  MorrisViscosity laminar;  // nu = 0: off
-  DensityDiffusion diffusion = DensityDiffusion::none;
-  DensityDiffusionTerm diffusion_term;
   /// Cells of the neighbour grid per kernel support 2h: 1 (cells of side 2h, the 3^dim around a
   /// particle: 3^(dim-1) rows of ~53 candidates in 3D, four 16-lane blocks each) or 2 (side h,
   /// 5^dim: fewer candidates but 25 rows of ~11, one block each). With the vector blocks the
@@ -85,11 +98,32 @@ struct FlowTermsConfig {
   PairLoopBuild build = pair_loop_build();
 };
 
+struct FlowTermsConfig : PairLoopConfig {
+  ArtificialViscosity artificial;
+  // The run's kinematic viscosity (nu = 0: off), which the solver copies to every particle's
+  // PairView::nu; the pair loop itself reads the per-particle column.
+  MorrisViscosity laminar;
+  DensityDiffusion diffusion = DensityDiffusion::none;
+  DensityDiffusionTerm diffusion_term;
+};
+
 
 /// One evaluation of every particle's rates with the build config.build. `view` and `rates` are
 /// indexed like cells.order; `movers` is rebuilt from them (kept by the caller so that its
 /// arrays are not allocated anew every step). InputError if this processor cannot run that build.
 void compute_flow_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
                         FlowRates& rates, Movers& movers);
+
+/// Heat conduction alone (no flow term): `heat` gets dH/dt of every particle with k > 0 and 0
+/// for the others. Returns the pairs gathered.
+std::int64_t compute_heat_rates(const PairLoopConfig& config, const CellList& cells, const PairView& view,
+                                HeatRates& heat);
+
+/// The flow and heat conduction in one pass of the pair loop. Each term keeps its own sums, so
+/// the rates are bitwise those of compute_flow_rates() and compute_heat_rates(), but for a wall
+/// particle at rest that conducts: it gathers whole rows instead of the movers only, which sums
+/// its continuity in another lane order (and counts its pairs with other walls at rest).
+void compute_flow_and_heat_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
+                                 FlowRates& rates, HeatRates& heat, Movers& movers);
 
 }  // namespace solidus::sph

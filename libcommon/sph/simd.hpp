@@ -4,7 +4,7 @@
 /// per value, arithmetic and comparisons lane by lane (a comparison gives a mask of
 /// -1 / 0 per lane), `mask ? a : b` selects lane by lane. The pair terms (kernels.hpp,
 /// viscosity.hpp, density_diffusion.hpp) are written once as templates over the value type and
-/// run on plain float (tests, post-processing) or on these vectors (flow_rates_impl.hpp).
+/// run on plain float (tests, post-processing) or on these vectors (pair_terms/).
 ///
 /// The vectors are the width of the instruction set each translation unit is compiled for, so
 /// each block of candidates is one instruction per operation and the compiler's loop

@@ -71,6 +71,7 @@ std::int64_t FlowSolver::evaluate_rates() {
                lz = s_.terms.dim == 3 ? s_.guard.domain.lo[2] : 0.0;
   const TaitEos eos = s_.eos;
   const double b = eos.b(), inv_rho_ref = 1.0 / eos.rho_ref;
+  const float nu = s_.terms.laminar.nu;  // every particle's viscosity, until particles carry their own
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
@@ -89,6 +90,7 @@ std::int64_t FlowSolver::evaluate_rates() {
     view_.sound_speed[k] = float(eos.gamma == 7.0 ? eos.c0 * r3 : eos.sound_speed(rho));
     view_.mass[k] = float(p_.mass[m]);
     view_.fluid[k] = p_.kind[m] == kind_fluid ? 1.0f : 0.0f;
+    view_.nu[k] = nu;
   }
   mark_gathering_particles();
   compute_flow_rates(s_.terms, cells_, view_, rates_, movers_);

@@ -8,7 +8,7 @@
 ///    as fluid brakes fluid, which holds the dam break's column up against its wall (docs/sph.md).
 ///  - Morris, Fox & Zhu (1997) laminar viscosity for a physical kinematic viscosity nu:
 ///    dv_i/dt += sum_j m_j (mu_i + mu_j) / (rho_i rho_j) (r_ij . grad_i W) / (r^2 + eta^2) v_ij,
-///    with mu = rho nu. Solidification will make nu (and hence mu) per particle.
+///    with mu = rho nu per particle (solidification makes nu vary across the mushy zone).
 namespace solidus::sph {
 
 struct ArtificialViscosity {
@@ -25,12 +25,12 @@ struct ArtificialViscosity {
 };
 
 struct MorrisViscosity {
-  float nu = 0.0f;  // m^2/s
-  /// The scalar that multiplies v_ij: m_j nu (rho_i + rho_j)/(rho_i rho_j) F r^2 / (r^2 + eta^2),
+  float nu = 0.0f;  // m^2/s, the run's value (the pair loop reads each particle's, PairView::nu)
+  /// The scalar that multiplies v_ij: m_j (mu_i + mu_j)/(rho_i rho_j) F r^2 / (r^2 + eta^2),
   /// with grad_i W = F r_ij (so r_ij . grad_i W = F r^2 <= 0: the term damps v_ij).
   template <class V>
-  [[gnu::always_inline]] V factor(V m_j, float rho_i, V rho_j, V f_r2_over_r2eta2) const {
-    return m_j * nu * (rho_i + rho_j) / (rho_i * rho_j) * f_r2_over_r2eta2;
+  [[gnu::always_inline]] static V factor(V m_j, float rho_i, float mu_i, V rho_j, V mu_j, V f_r2_over_r2eta2) {
+    return m_j * (mu_i + mu_j) / (rho_i * rho_j) * f_r2_over_r2eta2;
   }
 };
 

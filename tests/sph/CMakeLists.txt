@@ -1,6 +1,7 @@
 add_executable(test_sph
   test_at_rest.cpp
   test_blowup.cpp
+  test_conduction.cpp
   test_conservation.cpp
   test_dam_break.cpp
   test_flow_rates.cpp

@@ -15,6 +15,13 @@
 // side 2h (the default), 2 = side h>. The first steps of the release are timed (after
 // 2 warm-up steps), when the column has barely moved.
 //
+// Heat conduction (seed Eq. 8) on the same dam break, every particle conducting (k = 30 W/(m K),
+// the column 60 K hotter than the tank), the pair loop alone (no step): BM_HeatOnly3D/<a/dp>/<threads>
+// times compute_heat_rates(), BM_FlowAndHeat3D/<a/dp>/<threads>/<fused> the flow and heat of one
+// evaluation in one pass (fused = 1, compute_flow_and_heat_rates()) or in two (0:
+// compute_flow_rates() then compute_heat_rates()). pairs/s there counts each particle's pairs
+// within the support once per evaluation (in two passes both terms take them: still once).
+//
 // Two reference kernels say what the machine itself gives a second thread, so that the dam
 // break's 2-thread ratio can be read against them (docs/performance.md, "Why two threads give
 // less than 2x"): BM_MachineFma/<threads> (independent multiply-add chains in registers, no
@@ -83,6 +90,74 @@ void BM_DamBreak3D(benchmark::State& state) {
   state.counters["neighbours"] = steps ? double(pairs) / (double(steps) * n) : 0.0;
 }
 
+// The solver's float view of the dam break's initial state, with a temperature and conductivity.
+struct HeatScene {
+  FlowTermsConfig terms;
+  CellList cells;
+  PairView view;
+  explicit HeatScene(int cells_per_a) {
+    SphSetup setup = setup_from(dam_break_3d(cells_per_a));
+    terms = setup.settings.terms;
+    const ParticleArrays& p = setup.particles;
+    const Box& domain = setup.settings.guard.domain;
+    cells.build(p, CellGrid(domain, 2.0 * terms.h / terms.cells_per_support, 3));
+    view.resize(p.size());
+    const TaitEos& eos = setup.settings.eos;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const std::uint32_t m = cells.order[k];
+      const bool fluid = p.kind[m] == kind_fluid;
+      view.x[k] = float(p.x[m] - domain.lo[0]), view.y[k] = float(p.y[m] - domain.lo[1]);
+      view.z[k] = float(p.z[m] - domain.lo[2]);
+      view.rho[k] = float(p.rho[m]), view.mass[k] = float(p.mass[m]);
+      view.p_over_rho2[k] = float(eos.pressure(p.rho[m]) / (p.rho[m] * p.rho[m]));
+      view.sound_speed[k] = float(eos.sound_speed(p.rho[m]));
+      view.fluid[k] = fluid ? 1.0f : 0.0f;
+      view.temperature[k] = fluid ? 60.0f : 0.0f;  // above the tank's temperature
+      view.conductivity[k] = 30.0f;
+    }
+  }
+};
+
+void heat_counters(benchmark::State& state, std::int64_t pairs, std::clock_t cpu0, std::size_t n) {
+  const double cpu_s = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  state.counters["pairs/cpu_s"] = cpu_s > 0 ? double(pairs) / cpu_s : 0.0;
+  state.counters["pairs/s"] = benchmark::Counter(double(pairs), benchmark::Counter::kIsRate);
+  state.counters["particles"] = double(n);
+}
+
+void BM_HeatOnly3D(benchmark::State& state) {
+  omp_set_num_threads(int(state.range(1)));
+  HeatScene s(int(state.range(0)));
+  HeatRates heat;
+  std::int64_t pairs = 0;
+  const std::clock_t cpu0 = std::clock();
+  for (auto _ : state) pairs += compute_heat_rates(s.terms, s.cells, s.view, heat);
+  heat_counters(state, pairs, cpu0, s.cells.order.size());
+}
+
+void BM_FlowAndHeat3D(benchmark::State& state) {
+  omp_set_num_threads(int(state.range(1)));
+  const bool fused = state.range(2) != 0;
+  HeatScene s(int(state.range(0)));
+  FlowRates flow;
+  HeatRates heat;
+  Movers movers;
+  std::int64_t pairs = 0;
+  const std::clock_t cpu0 = std::clock();
+  for (auto _ : state) {
+    if (fused) {
+      compute_flow_and_heat_rates(s.terms, s.cells, s.view, flow, heat, movers);
+    } else {
+      compute_flow_rates(s.terms, s.cells, s.view, flow, movers);
+      compute_heat_rates(s.terms, s.cells, s.view, heat);
+    }
+    // Every particle conducts, so it gathers whole rows: the pairs within its support, counted by
+    // the heat pass (two passes) or the one pass.
+    for (const std::int32_t c : fused ? flow.neighbours : heat.neighbours) pairs += c;
+  }
+  heat_counters(state, pairs, cpu0, s.cells.order.size());
+}
+
 void BM_MachineFma(benchmark::State& state) {
   const int threads = int(state.range(0));
   constexpr int chains = 8, rounds = 1 << 20;
@@ -127,5 +202,12 @@ BENCHMARK(BM_DamBreak3D)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);
+
+BENCHMARK(BM_HeatOnly3D)->ArgsProduct({{20, 40}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+BENCHMARK(BM_FlowAndHeat3D)
+    ->ArgsProduct({{20, 40}, {1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
 
 BENCHMARK_MAIN();

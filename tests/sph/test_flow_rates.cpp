@@ -1,8 +1,9 @@
 // The pair loop (every build this processor runs: baseline SSE2, AVX2, AVX-512) against a
 // direct double-precision sum over all particle pairs of the equations as written in
 // flow_rates.hpp, viscosity.hpp and density_diffusion.hpp: continuity (seed Eq. 4), momentum
-// with Monaghan's artificial viscosity (Eq. 5), the Morris laminar term, Molteni-Colagrossi
-// and Fourtakas density diffusion; with the kernels' gradients written out from their
+// with Monaghan's artificial viscosity (Eq. 5), the Morris laminar term with a uniform or a
+// per-particle viscosity (mu = rho nu varying 1000-fold), Molteni-Colagrossi and Fourtakas
+// density diffusion; with the kernels' gradients written out from their
 // definitions here (not taken from kernels.hpp). Jittered lattice, random velocities and
 // densities, a layer of boundary particles (continuity only), 2D and 3D, both kernels.
 #include <gtest/gtest.h>
@@ -44,11 +45,14 @@ double gradient_factor(KernelType k, int dim, double r, double h) {
 struct Scene {
   int dim = 3;
   std::size_t n = 0;
-  std::vector<double> x, y, z, vx, vy, vz, rho, p, c, m;
+  std::vector<double> x, y, z, vx, vy, vz, rho, p, c, m, nu;
   std::vector<bool> fluid;
 };
 
-Scene make_scene(int dim, double dp, unsigned seed, const TaitEos& eos) {
+enum class Laminar { off, uniform, varying };
+
+// nu: 1e-2 m^2/s (large enough to matter against the pressure term), or that times 10^(+-1.5).
+Scene make_scene(int dim, double dp, unsigned seed, const TaitEos& eos, Laminar laminar) {
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Scene s;
@@ -75,6 +79,8 @@ Scene make_scene(int dim, double dp, unsigned seed, const TaitEos& eos) {
         s.p.push_back(f(eos.pressure(rho) / (rho * rho)));
         s.c.push_back(f(eos.sound_speed(rho)));
         s.m.push_back(f(eos.rho_ref * std::pow(dp, dim)));
+        const double spread = laminar == Laminar::varying ? std::pow(10.0, 1.5 * u(gen)) : 1.0;
+        s.nu.push_back(laminar == Laminar::off ? 0.0 : f(1.0e-2 * spread));
       }
   s.n = s.x.size();
   return s;
@@ -105,9 +111,9 @@ Reference reference(const Scene& s, const FlowTermsConfig& cfg, const TaitEos& e
                              (s.fluid[j] ? 1.0 : double(cfg.artificial.wall_factor));
         const double fp = -s.m[j] * (s.p[i] + s.p[j] + pi_ij) * F;  // momentum, Eq. 5
         double fx = fp * dx, fy = fp * dy, fz = fp * dz;
-        const double nu = cfg.laminar.nu;
-        if (nu > 0.0) {  // Morris et al. (1997)
-          const double l = s.m[j] * nu * (s.rho[i] + s.rho[j]) / (s.rho[i] * s.rho[j]) * F * r2 / (r2 + eta2);
+        if (s.nu[i] > 0.0 || s.nu[j] > 0.0) {  // Morris et al. (1997), mu = rho nu
+          const double mu_i = s.rho[i] * s.nu[i], mu_j = s.rho[j] * s.nu[j];
+          const double l = s.m[j] * (mu_i + mu_j) / (s.rho[i] * s.rho[j]) * F * r2 / (r2 + eta2);
           fx += l * dvx, fy += l * dvy, fz += l * dvz;
         }
         r.ax[i] += fx, r.ay[i] += fy, r.az[i] += fz;
@@ -129,7 +135,7 @@ Reference reference(const Scene& s, const FlowTermsConfig& cfg, const TaitEos& e
   return r;
 }
 
-using Case = std::tuple<int, KernelType, DensityDiffusion, bool>;  // dim, kernel, diffusion, laminar
+using Case = std::tuple<int, KernelType, DensityDiffusion, Laminar>;  // dim, kernel, diffusion, laminar
 
 class SphFlowRates : public ::testing::TestWithParam<Case> {};
 
@@ -139,7 +145,9 @@ std::string case_name(const ::testing::TestParamInfo<Case>& info) {
   const DensityDiffusion diffusion = std::get<2>(info.param);
   return std::to_string(dim) + "d_" + (kernel == KernelType::wendland_c2 ? "wendland" : "cubic") + "_" +
          (diffusion == DensityDiffusion::none ? "nodiffusion" : to_string(diffusion)) +
-         (std::get<3>(info.param) ? "_laminar" : "");
+         (std::get<3>(info.param) == Laminar::uniform   ? "_laminar"
+          : std::get<3>(info.param) == Laminar::varying ? "_laminarvarying"
+                                                        : "");
 }
 
 TEST_P(SphFlowRates, EveryBuildMatchesTheDirectSum) {
@@ -148,7 +156,7 @@ TEST_P(SphFlowRates, EveryBuildMatchesTheDirectSum) {
   TaitEos eos;
   eos.rho_ref = 1000.0;
   eos.c0 = 20.0;
-  const Scene s = make_scene(dim, dp, 11, eos);
+  const Scene s = make_scene(dim, dp, 11, eos, laminar);
   FlowTermsConfig cfg;
   cfg.dim = dim;
   cfg.kernel = kernel;
@@ -158,10 +166,9 @@ TEST_P(SphFlowRates, EveryBuildMatchesTheDirectSum) {
   cfg.diffusion_term.coefficient = float(2.0 * 0.1 * h * eos.c0);
   const double g[3] = {0.0, dim == 2 ? -9.81 : 0.0, dim == 3 ? -9.81 : 0.0};
   cfg.diffusion_term.set_hydrostatic(eos.rho_ref, eos.b(), eos.gamma, g, 2.0 * h);
-  if (laminar) cfg.laminar.nu = 1.0e-2f;  // large enough to matter against the pressure term
   // The laminar cases also scale the artificial viscosity with the walls, so that both of the
   // loop's paths (factor 1, and any other) meet the direct sum.
-  if (laminar) cfg.artificial.wall_factor = 0.25f;
+  if (laminar != Laminar::off) cfg.artificial.wall_factor = 0.25f;
   const Reference ref = reference(s, cfg, eos);
 
   ParticleArrays p;
@@ -184,6 +191,7 @@ TEST_P(SphFlowRates, EveryBuildMatchesTheDirectSum) {
     view.rho[k] = float(s.rho[i]), view.p_over_rho2[k] = float(s.p[i]);
     view.sound_speed[k] = float(s.c[i]), view.mass[k] = float(s.m[i]);
     view.fluid[k] = s.fluid[i] ? 1.0f : 0.0f;
+    view.nu[k] = float(s.nu[i]);
   }
   Movers movers;
   int builds = 0;
@@ -232,13 +240,15 @@ TEST_P(SphFlowRates, EveryBuildMatchesTheDirectSum) {
 
 INSTANTIATE_TEST_SUITE_P(
     Terms, SphFlowRates,
-    ::testing::Values(Case{3, KernelType::wendland_c2, DensityDiffusion::none, false},
-                      Case{3, KernelType::cubic_spline, DensityDiffusion::none, false},
-                      Case{2, KernelType::wendland_c2, DensityDiffusion::none, false},
-                      Case{2, KernelType::cubic_spline, DensityDiffusion::none, false},
-                      Case{3, KernelType::wendland_c2, DensityDiffusion::molteni_colagrossi, true},
-                      Case{2, KernelType::wendland_c2, DensityDiffusion::fourtakas, true},
-                      Case{3, KernelType::cubic_spline, DensityDiffusion::fourtakas, false}),
+    ::testing::Values(Case{3, KernelType::wendland_c2, DensityDiffusion::none, Laminar::off},
+                      Case{3, KernelType::cubic_spline, DensityDiffusion::none, Laminar::off},
+                      Case{2, KernelType::wendland_c2, DensityDiffusion::none, Laminar::off},
+                      Case{2, KernelType::cubic_spline, DensityDiffusion::none, Laminar::off},
+                      Case{3, KernelType::wendland_c2, DensityDiffusion::molteni_colagrossi, Laminar::uniform},
+                      Case{2, KernelType::wendland_c2, DensityDiffusion::fourtakas, Laminar::uniform},
+                      Case{3, KernelType::cubic_spline, DensityDiffusion::fourtakas, Laminar::off},
+                      Case{3, KernelType::wendland_c2, DensityDiffusion::none, Laminar::varying},
+                      Case{2, KernelType::cubic_spline, DensityDiffusion::molteni_colagrossi, Laminar::varying}),
     case_name);
 
 // Fourtakas et al.'s hydrostatic density difference rho0 [(1 + rho0 g . r_ji / B)^(1/gamma) - 1]:
