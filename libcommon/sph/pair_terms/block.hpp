@@ -32,14 +32,14 @@ struct PairOrigin {
 ///  - r_ij = (dx, dy, dz), r2 = |r_ij|^2;
 ///  - inside: -1 where j is a real candidate of the row, within the support and not i itself;
 ///  - f: the kernel's F(r) with grad_i W_ij = F r_ij (0 outside);
-///  - inv_r2eta2 = 1 / (r^2 + eta^2), eta^2 = 0.01 h^2;
+///  - r2eta2 = r^2 + eta^2, eta^2 = 0.01 h^2, and inv_r2eta2 = 1 / r2eta2;
 ///  - f_r2 = F r^2 / (r^2 + eta^2) = (r_ij . grad_i W_ij) / (r^2 + eta^2), the factor of every
 ///    Laplacian-type term (Morris viscosity, density diffusion, heat conduction);
 ///  - v_ij = (dvx, dvy, dvz) and vr = v_ij . r_ij.
 struct PairBlock {
   VF dx, dy, dz, r2;
   VI inside;
-  VF f, inv_r2eta2, f_r2;
+  VF f, r2eta2, inv_r2eta2, f_r2;
   VF dvx, dvy, dvz, vr;
 };
 
@@ -74,7 +74,8 @@ struct PairGeometry {
     g.dvy = o.vy - load<VF>(src.vy.data() + j);
     g.dvz = Dim == 3 ? o.vz - load<VF>(src.vz.data() + j) : VF{};
     g.vr = g.dvx * g.dx + g.dvy * g.dy + g.dvz * g.dz;
-    g.inv_r2eta2 = 1.0f / (g.r2 + eta2);
+    g.r2eta2 = g.r2 + eta2;
+    g.inv_r2eta2 = 1.0f / g.r2eta2;
     g.f_r2 = g.f * g.r2 * g.inv_r2eta2;
     return g;
   }

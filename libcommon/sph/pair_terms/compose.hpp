@@ -86,15 +86,25 @@ struct PairTerms {
 
   template <std::size_t... K>
   [[gnu::always_inline]] void row_of(std::size_t i, std::uint32_t b, std::uint32_t e, float xi, float yi, float zi,
-                                     const PairView& src, Sums& s, std::index_sequence<K...>) const {
+                                     const PairView& src, Sums& s, std::index_sequence<K...> k) const {
     const PairOrigin o = geometry.origin(v, i, xi, yi, zi);
-    // Which pieces i gathers, and their rows: fixed for the whole row (the branches below are
-    // loop-invariant; observers take every block).
+    // Which pieces i gathers, and their rows: fixed for the whole row. When i gathers every
+    // piece (a fluid particle of the flow), the loop has no test at all.
     const bool on[] = {(runs_on_every_row<Pieces> || std::get<K>(pieces).gathers(i))...};
     const std::tuple<typename Pieces::Row...> rows{std::get<K>(pieces).row(i, src)...};
+    if ((on[K] && ...))
+      blocks<true>(o, b, e, src, on, rows, s, k);
+    else
+      blocks<false>(o, b, e, src, on, rows, s, k);
+  }
+
+  template <bool AllOn, std::size_t... K>
+  [[gnu::always_inline]] void blocks(const PairOrigin& o, std::uint32_t b, std::uint32_t e, const PairView& src,
+                                     const bool* on, const std::tuple<typename Pieces::Row...>& rows, Sums& s,
+                                     std::index_sequence<K...>) const {
     for (std::size_t j = b; j < e; j += lanes) {
       const PairBlock g = geometry.block(o, src, j, e);
-      ((on[K] ? std::get<K>(pieces).add(g, j, std::get<K>(rows), std::get<K>(s.of)) : void()), ...);
+      (((AllOn || on[K]) ? std::get<K>(pieces).add(g, j, std::get<K>(rows), std::get<K>(s.of)) : void()), ...);
     }
   }
 

@@ -24,20 +24,23 @@ struct HeatConduction {
   };
   struct Row {
     const float *m, *rho, *t, *k;
-    float rho_i, t_i, four_k_i;
+    float t_i, k_i, four_k_over_rho_i;
   };
   bool gathers(std::size_t i) const { return v.conductivity[i] > 0.0f; }
   bool allows_subset(std::size_t i) const { return !gathers(i); }
   Row row(std::size_t i, const PairView& src) const {
-    return {src.mass.data(), src.rho.data(), src.temperature.data(), src.conductivity.data(),
-            v.rho[i], v.temperature[i], 4.0f * v.conductivity[i]};
+    return {src.mass.data(),   src.rho.data(),      src.temperature.data(), src.conductivity.data(),
+            v.temperature[i], v.conductivity[i], 4.0f * v.conductivity[i] / v.rho[i]};
   }
+  // m_j k_j (T_i - T_j) F r^2 / (rho_j (k_i + k_j) (r^2 + eta^2)) times 4 k_i / rho_i: one
+  // division per pair, not three. k_i > 0 (else i does not gather), so the denominator is
+  // positive on every lane, padding included.
   [[gnu::always_inline]] void add(const PairBlock& g, std::size_t j, const Row& r, Sums& s) const {
     using simd::load;
     const VF kj = load<VF>(r.k + j);
-    // k_i > 0 (else i does not gather), so k_i + k_j > 0 on every lane, padding included.
-    const VF k_ij = r.four_k_i * kj / (0.25f * r.four_k_i + kj);
-    s.dh += load<VF>(r.m + j) / (r.rho_i * load<VF>(r.rho + j)) * k_ij * (r.t_i - load<VF>(r.t + j)) * g.f_r2;
+    const VF num = load<VF>(r.m + j) * kj * (r.t_i - load<VF>(r.t + j)) * (g.f * g.r2);
+    const VF den = load<VF>(r.rho + j) * (r.k_i + kj) * g.r2eta2;
+    s.dh += r.four_k_over_rho_i * (num / den);
   }
   void finish(std::size_t i, const Sums& s) const { out.dh_dt[i] = lane_sum(s.dh); }
 };
