@@ -1,7 +1,7 @@
 #pragma once
-// The shared part of every pair term, for one instruction-set build (pair_terms/README in
-// compose.hpp): the lane count, the vector types, and the geometry of one block of `lanes`
-// candidates j against particle i, computed once per block and read by every piece.
+// The shared part of every pair term, for one instruction-set build (the pieces and how they
+// are composed: compose.hpp): the lane count, the vector types, and the geometry of one block
+// of `lanes` candidates j against particle i, computed once per block and read by every piece.
 // Everything here has internal linkage: each build unit compiles its own copy for its own
 // instruction set (see compose.hpp, and tests/sph/isa_objects_share_no_code.sh).
 #include <cstdint>
