@@ -94,6 +94,7 @@ std::int64_t FlowSolver::evaluate_rates() {
     view_.sound_speed[k] = float(eos.gamma == 7.0 ? eos.c0 * r3 : eos.sound_speed(rho));
     view_.mass[k] = float(p_.mass[m]);
     view_.fluid[k] = p_.kind[m] == Kind::fluid ? 1.0f : 0.0f;
+    view_.nu[k] = float(p_.nu[m]);
   }
   mark_gathering_particles();
   compute_flow_rates(s_.terms, cells_, view_, rates_, movers_);
