@@ -105,7 +105,7 @@ struct HeatScene {
     const TaitEos& eos = setup.settings.eos;
     for (std::size_t k = 0; k < p.size(); ++k) {
       const std::uint32_t m = cells.order[k];
-      const bool fluid = p.kind[m] == kind_fluid;
+      const bool fluid = p.kind[m] == Kind::fluid;
       view.x[k] = float(p.x[m] - domain.lo[0]), view.y[k] = float(p.y[m] - domain.lo[1]);
       view.z[k] = float(p.z[m] - domain.lo[2]);
       view.rho[k] = float(p.rho[m]), view.mass[k] = float(p.mass[m]);
