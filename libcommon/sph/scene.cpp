@@ -44,13 +44,13 @@ std::array<long, 3> lattice_count(const Box& b, double dp, int dim, const char* 
 }
 
 // Scene particles are of the scene's one fluid: its reference density, and the temperature
-// the scene gives (the material's viscosity is set by the stage).
+// the scene gives their body (the material's viscosity is set by the stage).
 void add(ParticleArrays& p, double x, double y, double z, double m, double rho, Kind kind, std::int32_t motion,
-         const SceneSpec& spec, double rho_ref) {
+         double temperature, double rho_ref) {
   p.push_back(x, y, z, m, rho, kind);
   const std::size_t i = p.size() - 1;
   p.motion[i] = motion;
-  p.temperature[i] = spec.temperature;
+  p.temperature[i] = temperature;
   p.rho_ref[i] = rho_ref;
 }
 
@@ -132,7 +132,13 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
     throw InputError(b);
   }
 
-  for (const Box& b : spec.fluid_blocks) {
+  if (!spec.block_temperatures.empty() && spec.block_temperatures.size() != spec.fluid_blocks.size())
+    throw InputError("--block-temperature-C: " + std::to_string(spec.block_temperatures.size()) + " given for " +
+                     std::to_string(spec.fluid_blocks.size()) + " --fluid-block (one each, in their order)");
+  const double wall_temperature = spec.wall_temperature.value_or(spec.temperature);
+  for (std::size_t q = 0; q < spec.fluid_blocks.size(); ++q) {
+    const Box& b = spec.fluid_blocks[q];
+    const double temperature = spec.block_temperatures.empty() ? spec.temperature : spec.block_temperatures[q];
     const auto n = lattice_count(b, dp, dim, "--fluid-block");
     const double top = b.lo[up] + double(n[up]) * dp;
     for (long k = 0; k < n[2]; ++k)
@@ -143,7 +149,7 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
           // Hydrostatic start: p = rho_ref g depth below the block's top, rho from Tait.
           const double rho = spec.hydrostatic ? eos.density(eos.rho_ref * g * (top - r[up])) : eos.rho_ref;
           r[up] += spec.drop_height;
-          add(p, r[0], r[1], r[2], mass, rho, Kind::fluid, -1, spec, eos.rho_ref);
+          add(p, r[0], r[1], r[2], mass, rho, Kind::fluid, -1, temperature, eos.rho_ref);
           const std::size_t last = p.size() - 1;
           p.vx[last] = p.vx_prev[last] = spec.velocity[0];
           p.vy[last] = p.vy_prev[last] = spec.velocity[1];
@@ -178,7 +184,7 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
           if (inside) continue;
           const double x = b.lo[0] + (double(i) + 0.5) * dp, y = b.lo[1] + (double(j) + 0.5) * dp,
                        z = dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0;
-          add(p, x, y, z, mass, wall_density(x, y, z), Kind::boundary, -1, spec, eos.rho_ref);
+          add(p, x, y, z, mass, wall_density(x, y, z), Kind::boundary, -1, wall_temperature, eos.rho_ref);
         }
   }
 
@@ -199,7 +205,7 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
         for (long i = 0; i < n[0]; ++i)
           add(p, b.lo[0] + (double(i) + 0.5) * dp, b.lo[1] + (double(j) + 0.5) * dp,
               dim == 3 ? b.lo[2] + (double(k) + 0.5) * dp : 0.0, mass, eos.rho_ref, Kind::boundary,
-              plate_motion[q], spec, eos.rho_ref);
+              plate_motion[q], wall_temperature, eos.rho_ref);
   }
   move_boundaries(p, motions, 0.0);
   return p;

@@ -9,6 +9,7 @@
 /// (the face opposite to gravity), on the same lattice as the fluid so wall and fluid fit.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "sph/boundaries.hpp"
@@ -31,9 +32,11 @@ struct SceneSpec {
   double drop_height = 0.0;                 // m, fluid blocks start this far above (against gravity)
   bool hydrostatic = true;                  // initial fluid (and tank wall) density from rho g depth
   std::vector<PlateMotion> plate_motions;
-  // K, carried by every particle unchanged: the flow stage solves no heat equation. Enthalpy
-  // is left 0 (a scene names no material to compute it from).
+  // K: every particle's temperature, unless one of the two below gives another. Enthalpy is
+  // left 0 (the stage computes it from the temperature when heat is on).
   double temperature = 293.15;
+  std::vector<double> block_temperatures;  // K, one per fluid block (empty: `temperature`)
+  std::optional<double> wall_temperature;  // K, of tank and plate particles
 };
 
 /// The up axis: opposite to the largest gravity component (y in 2D, z in 3D by default).

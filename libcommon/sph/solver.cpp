@@ -8,6 +8,27 @@
 
 namespace solidus::sph {
 
+WallThermal wall_thermal_from_string(const std::string& s) {
+  if (s == "conducting") return WallThermal::conducting;
+  if (s == "insulated") return WallThermal::insulated;
+  if (s == "fixed") return WallThermal::fixed;
+  throw InputError("--wall-thermal: '" + s + "' is not one of conducting, insulated, fixed");
+}
+
+namespace {
+
+// A minimum over particles and the first particle attaining it: merged over threads, the
+// result is the same for any thread count.
+struct Min {
+  double value = std::numeric_limits<double>::infinity();
+  std::size_t at = 0;
+  void take(double v, std::size_t i) {
+    if (v < value || (v == value && i < at)) value = v, at = i;
+  }
+};
+
+}  // namespace
+
 FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, std::int64_t step,
                        double time)
     : s_(std::move(settings)), p_(std::move(particles)), step_(step), time_(time) {
@@ -23,10 +44,72 @@ FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, std::i
     for (auto* a : {&x0_, &y0_, &z0_, &vx0_, &vy0_, &vz0_, &rho0_}) a->assign(n, 0.0);
   view_.resize(n);
   rates_.resize(n);
-  fields_ = {{&ParticleArrays::rho, &ParticleArrays::rho_prev, &FlowSolver::drho_, &FlowSolver::rho0_, false, true},
-             {&ParticleArrays::vx, &ParticleArrays::vx_prev, &FlowSolver::ax_, &FlowSolver::vx0_, true, false},
-             {&ParticleArrays::vy, &ParticleArrays::vy_prev, &FlowSolver::ay_, &FlowSolver::vy0_, true, false},
-             {&ParticleArrays::vz, &ParticleArrays::vz_prev, &FlowSolver::az_, &FlowSolver::vz0_, true, false}};
+  if (!s_.flow && !s_.heat.on()) throw InputError("--flow: off, and no --material for heat: nothing to solve");
+  if (s_.flow)
+    fields_ = {{&ParticleArrays::rho, &ParticleArrays::rho_prev, &FlowSolver::drho_, &FlowSolver::rho0_, false, true},
+               {&ParticleArrays::vx, &ParticleArrays::vx_prev, &FlowSolver::ax_, &FlowSolver::vx0_, true, false},
+               {&ParticleArrays::vy, &ParticleArrays::vy_prev, &FlowSolver::ay_, &FlowSolver::vy0_, true, false},
+               {&ParticleArrays::vz, &ParticleArrays::vz_prev, &FlowSolver::az_, &FlowSolver::vz0_, true, false}};
+  if (s_.heat.on()) {
+    dh_.assign(n, 0.0);
+    if (s_.integrator == Integrator::symplectic) h0_.assign(n, 0.0);
+    // Walls that are insulated or fixed keep their enthalpy: only the fluid's is stepped.
+    fields_.push_back({&ParticleArrays::enthalpy, nullptr, &FlowSolver::dh_, &FlowSolver::h0_,
+                       s_.heat.walls != WallThermal::conducting, false});
+    if (!s_.flow && !(thermal_limit(nullptr) < std::numeric_limits<double>::infinity()))
+      throw InputError("--flow: off, and no particle conducts (every conductivity is 0): nothing to solve");
+  }
+}
+
+const ThermalMaterial& FlowSolver::material_of(std::size_t i) const {
+  return p_.kind[i] == Kind::fluid ? s_.heat.fluid : s_.heat.wall;
+}
+
+bool FlowSolver::conducts(std::size_t i) const {
+  return p_.kind[i] == Kind::fluid || s_.heat.walls != WallThermal::insulated;
+}
+
+void FlowSolver::fill_heat_view() {
+  const std::size_t n = p_.size();
+  // Only differences enter Eq. 8: relative to the minimum, float keeps ~1e-5 K of a 100 K span.
+  double t_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) t_min = std::min(t_min, p_.temperature[i]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t m = cells_.order[k];
+    const double t = p_.temperature[m];
+    view_.temperature[k] = float(t - t_min);
+    view_.conductivity[k] = conducts(m) ? float(material_of(m).table->conductivity(t)) : 0.0f;
+  }
+}
+
+double FlowSolver::thermal_limit(std::size_t* at) const {
+  const double ch2 = s_.heat.dt_factor * s_.terms.h * s_.terms.h;
+  const std::size_t n = p_.size();
+  Min limit;
+#pragma omp parallel
+  {
+    Min mine;
+#pragma omp for schedule(static) nowait
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!conducts(i)) continue;
+      const ThermalMaterial& mat = material_of(i);
+      const double t = p_.temperature[i], k = mat.table->conductivity(t);
+      if (k > 0.0) mine.take(ch2 * p_.rho[i] * mat.enthalpy->heat_capacity(t) / k, i);
+    }
+#pragma omp critical
+    limit.take(mine.value, mine.at);
+  }
+  if (at) *at = limit.at;
+  return limit.value;
+}
+
+void FlowSolver::update_temperatures() {
+  const bool walls_too = s_.heat.walls == WallThermal::conducting;
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (walls_too || p_.kind[i] == Kind::fluid) p_.temperature[i] = material_of(i).enthalpy->temperature(p_.enthalpy[i]);
 }
 
 std::optional<BlowUp> FlowSolver::check() const {
@@ -96,8 +179,19 @@ std::int64_t FlowSolver::evaluate_rates() {
     view_.fluid[k] = p_.kind[m] == Kind::fluid ? 1.0f : 0.0f;
     view_.nu[k] = float(p_.nu[m]);
   }
+  const bool heat = s_.heat.on();
+  if (heat) fill_heat_view();
+  if (!s_.flow) {
+    const std::int64_t pairs = compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) dh_[cells_.order[k]] = double(heat_rates_.dh_dt[k]);
+    return pairs;
+  }
   mark_gathering_particles();
-  compute_flow_rates(s_.terms, cells_, view_, rates_, movers_);
+  if (heat)
+    compute_flow_and_heat_rates(s_.terms, cells_, view_, rates_, heat_rates_, movers_);
+  else
+    compute_flow_rates(s_.terms, cells_, view_, rates_, movers_);
   const double gx = s_.gravity[0], gy = s_.gravity[1], gz = s_.terms.dim == 3 ? s_.gravity[2] : 0.0;
   std::int64_t pairs = 0;
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
@@ -109,21 +203,22 @@ std::int64_t FlowSolver::evaluate_rates() {
     az_[m] = fluid ? double(rates_.az[k]) + gz : 0.0;
     drho_[m] = double(rates_.drho[k]);
     visc_max_[m] = double(rates_.visc_max[k]);
+    if (heat) dh_[m] = double(heat_rates_.dh_dt[k]);
     pairs += rates_.neighbours[k];
   }
   return pairs;
 }
 
 DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
+  DtCriteria c;
+  std::size_t thermal_at = 0;
+  if (s_.heat.on()) c.thermal = thermal_limit(&thermal_at);
+  if (!s_.flow) {
+    if (binding_particle) *binding_particle = thermal_at;
+    return c;
+  }
   // Minima over particles in parallel; the first particle attaining a minimum is reported, so
   // the result is the same for any thread count.
-  struct Min {
-    double value = std::numeric_limits<double>::infinity();
-    std::size_t at = 0;
-    void take(double v, std::size_t i) {
-      if (v < value || (v == value && i < at)) value = v, at = i;
-    }
-  };
   const double h = s_.terms.h;
   const std::size_t n = p_.size();
   Min force, acoustic;
@@ -152,12 +247,14 @@ DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
       nu_max = std::max(nu_max, nu);
     }
   }
-  DtCriteria c;
   c.force = force.value;
   c.acoustic_viscous = acoustic.value;
   // The most viscous particle sets the explicit viscous limit.
   if (nu_max > 0.0) c.viscous = 0.125 * h * h / nu_max;
-  if (binding_particle) *binding_particle = c.force <= c.acoustic_viscous ? force.at : acoustic.at;
+  if (binding_particle) {
+    *binding_particle = c.force <= c.acoustic_viscous ? force.at : acoustic.at;
+    if (choose_dt(c, s_.cfl).binding == DtCriterion::thermal) *binding_particle = thermal_at;
+  }
   return c;
 }
 
@@ -180,9 +277,12 @@ std::optional<BlowUp> FlowSolver::advance(StepReport& report) {
   return check_state(p_, s_.guard, step_, time_);
 }
 
-void FlowSolver::update_boundaries(double t) {
-  move_boundaries(p_, s_.motions, t);
-  clamp_boundary_density(p_);
+void FlowSolver::update_derived_state(double t) {
+  if (s_.flow) {
+    move_boundaries(p_, s_.motions, t);
+    clamp_boundary_density(p_);
+  }
+  if (s_.heat.on()) update_temperatures();
 }
 
 void FlowSolver::verlet_step(double dt) {
@@ -192,15 +292,21 @@ void FlowSolver::verlet_step(double dt) {
   const double half_dt2 = 0.5 * dt * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != Kind::fluid) continue;
+    if (!s_.flow || p_.kind[i] != Kind::fluid) continue;
     p_.x[i] += dt * p_.vx[i] + half_dt2 * ax_[i];
     p_.y[i] += dt * p_.vy[i] + half_dt2 * ay_[i];
     p_.z[i] += dt * p_.vz[i] + half_dt2 * az_[i];
   }
   for (const IntegratedField& f : fields_) {
     std::vector<double>& q = p_.*f.value;
-    std::vector<double>& q_prev = p_.*f.previous;
     const std::vector<double>& rate = this->*f.rate;
+    if (!f.previous) {
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i)
+        if (!f.fluid_only || p_.kind[i] == Kind::fluid) q[i] += dt * rate[i];
+      continue;
+    }
+    std::vector<double>& q_prev = p_.*f.previous;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (f.fluid_only && p_.kind[i] != Kind::fluid) continue;
@@ -210,7 +316,7 @@ void FlowSolver::verlet_step(double dt) {
     }
   }
   time_ += dt;
-  update_boundaries(time_);
+  update_derived_state(time_);
 }
 
 void FlowSolver::symplectic_step(double dt, StepReport& report) {
@@ -222,7 +328,7 @@ void FlowSolver::symplectic_step(double dt, StepReport& report) {
     x0_[i] = p_.x[i];
     y0_[i] = p_.y[i];
     z0_[i] = p_.z[i];
-    if (p_.kind[i] != Kind::fluid) continue;
+    if (!s_.flow || p_.kind[i] != Kind::fluid) continue;
     p_.x[i] += hdt * p_.vx[i];
     p_.y[i] += hdt * p_.vy[i];
     p_.z[i] += hdt * p_.vz[i];
@@ -238,13 +344,13 @@ void FlowSolver::symplectic_step(double dt, StepReport& report) {
       q[i] += hdt * rate[i];
     }
   }
-  update_boundaries(time_ + hdt);
+  update_derived_state(time_ + hdt);
   report.pairs += evaluate_rates();
   report.force_evaluations = 2;
   // Corrector with the rates at n + 1/2; positions last: they take the velocities at n and n+1.
   for (const IntegratedField& f : fields_) {
     std::vector<double>& q = p_.*f.value;
-    std::vector<double>& q_prev = p_.*f.previous;
+    std::vector<double>* q_prev = f.previous ? &(p_.*f.previous) : nullptr;
     const std::vector<double>& q0 = this->*f.start;
     const std::vector<double>& rate = this->*f.rate;
 #pragma omp parallel for schedule(static)
@@ -256,18 +362,18 @@ void FlowSolver::symplectic_step(double dt, StepReport& report) {
         if (f.fluid_only && p_.kind[i] != Kind::fluid) continue;
         q[i] = q0[i] + dt * rate[i];
       }
-      q_prev[i] = q[i];
+      if (q_prev) (*q_prev)[i] = q[i];
     }
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (p_.kind[i] != Kind::fluid) continue;
+    if (!s_.flow || p_.kind[i] != Kind::fluid) continue;
     p_.x[i] = x0_[i] + hdt * (vx0_[i] + p_.vx[i]);
     p_.y[i] = y0_[i] + hdt * (vy0_[i] + p_.vy[i]);
     p_.z[i] = z0_[i] + hdt * (vz0_[i] + p_.vz[i]);
   }
   time_ += dt;
-  update_boundaries(time_);
+  update_derived_state(time_);
 }
 
 StateSummary FlowSolver::summary() const {
@@ -282,6 +388,30 @@ StateSummary FlowSolver::summary() const {
     s.kinetic_energy += 0.5 * p_.mass[i] * v2;
     s.max_speed = std::max(s.max_speed, std::sqrt(v2));
   }
+  return s;
+}
+
+}  // namespace solidus::sph
+
+namespace solidus::sph {
+
+HeatSummary FlowSolver::heat_summary() const {
+  HeatSummary s;
+  s.min_temperature = std::numeric_limits<double>::infinity();
+  s.max_temperature = -std::numeric_limits<double>::infinity();
+  double fluid_mass = 0.0, liquid_mass = 0.0;
+  for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
+    const double t = p_.temperature[i], m = p_.mass[i];
+    s.min_temperature = std::min(s.min_temperature, t);
+    s.max_temperature = std::max(s.max_temperature, t);
+    s.total_enthalpy += m * p_.enthalpy[i];
+    const materials::Material& mat = *material_of(i).table;
+    if (t > mat.solidus && t < mat.liquidus) s.mushy_volume += m / p_.rho[i];
+    if (p_.kind[i] != Kind::fluid) continue;
+    fluid_mass += m;
+    liquid_mass += m * mat.liquid_fraction(t);
+  }
+  s.liquid_fraction = fluid_mass > 0.0 ? liquid_mass / fluid_mass : 0.0;
   return s;
 }
 

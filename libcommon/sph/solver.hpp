@@ -7,13 +7,16 @@
 /// the first step has sized the scratch arrays.
 ///
 /// The integrator steps a list of first-order fields, dq/dt = rate (velocity, density; the
-/// heat issue adds enthalpy), each over its particles, and the positions from the velocities:
-/// a new integrated field is one entry in that list, not a fourth copy of each branch.
+/// specific enthalpy when heat is on), each over its particles, and the positions from the
+/// velocities: a new integrated field is one entry in that list, not a fourth copy of each branch.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "materials/material.hpp"
 #include "sph/blowup_guard.hpp"
 #include "sph/boundaries.hpp"
 #include "sph/eos.hpp"
@@ -23,6 +26,30 @@
 #include "sph/time_stepping.hpp"
 
 namespace solidus::sph {
+
+/// What the walls (boundary and fe_coupled particles) do in the heat exchange.
+enum class WallThermal {
+  conducting,  // they exchange heat with their own material and their temperature evolves
+  insulated,   // k = 0: nothing crosses them
+  fixed,       // they conduct but keep their temperature (a thermostat)
+};
+WallThermal wall_thermal_from_string(const std::string& s);  // conducting | insulated | fixed
+
+/// A material's tables and its H(T) relation (seed or tabulated).
+struct ThermalMaterial {
+  std::shared_ptr<const materials::Material> table;
+  std::shared_ptr<const materials::EnthalpyRelation> enthalpy;
+};
+
+/// Heat conduction by the enthalpy method (seed Eqs. 7-8): the specific enthalpy H is
+/// integrated, T = T(H) after every (half) step, k(T) and dH/dT from the particle's material.
+/// Off (nothing computed, nothing paid) without a fluid material.
+struct HeatSettings {
+  ThermalMaterial fluid, wall;  // wall: the fluid's unless another is given
+  WallThermal walls = WallThermal::conducting;
+  double dt_factor = 0.1;  // C of the thermal limit dt <= C rho c h^2/k (time_stepping.hpp)
+  bool on() const { return fluid.enthalpy != nullptr; }
+};
 
 struct SolverSettings {
   FlowTermsConfig terms;                   // dimension, kernel, h, viscosity, density diffusion
@@ -36,6 +63,10 @@ struct SolverSettings {
   int reorder_every = 20;                  // steps between space-filling-curve reorders
   GuardSettings guard;                     // domain box, density band, dt floor
   std::vector<PrescribedMotion> motions;   // indexed by ParticleArrays::motion
+  HeatSettings heat;
+  // false: positions, velocities and densities stay as they are and only heat is solved (a
+  // scene with nothing to flow; dt is then the thermal limit alone).
+  bool flow = true;
 };
 
 /// What one step did (for the run series and the progress line).
@@ -53,6 +84,14 @@ struct StateSummary {
   double min_density = 0.0, max_density = 0.0;  // kg/m^3 (all particles)
 };
 
+/// The heat summaries (heat on; all particles unless said otherwise; serial sums in memory order).
+struct HeatSummary {
+  double min_temperature = 0.0, max_temperature = 0.0;  // K
+  double total_enthalpy = 0.0;   // J, sum m H (per metre of depth in 2D)
+  double liquid_fraction = 0.0;  // 1, mass-weighted over the fluid particles
+  double mushy_volume = 0.0;     // m^3 (m^2 in 2D), sum m/rho over T_s < T < T_l of each one's material
+};
+
 class FlowSolver {
  public:
   FlowSolver(SolverSettings settings, ParticleArrays particles, std::int64_t step = 0,
@@ -67,6 +106,7 @@ class FlowSolver {
   double time() const { return time_; }
   const SolverSettings& settings() const { return s_; }
   StateSummary summary() const;
+  HeatSummary heat_summary() const;  // heat on only
   /// Checks the state as it is (the initial state, before the first step).
   std::optional<BlowUp> check() const;
 
@@ -77,12 +117,21 @@ class FlowSolver {
   // Flags the boundary particles that have a fluid or moving particle within reach.
   void mark_gathering_particles();
   DtCriteria criteria(std::size_t* binding_particle) const;
+  // Heat: the particle's material; fills the view's temperature (less the evaluation's minimum)
+  // and conductivity columns; the thermal limit; T = T(H) where H is integrated.
+  const ThermalMaterial& material_of(std::size_t i) const;
+  bool conducts(std::size_t i) const;
+  void fill_heat_view();
+  double thermal_limit(std::size_t* at) const;
+  void update_temperatures();
 
   // A field dq/dt = rate that the integrator steps: value and previous (Verlet's n-1) are the
-  // particles', rate and start (the symplectic scheme's q^n) the solver's scratch.
+  // particles', rate and start (the symplectic scheme's q^n) the solver's scratch. A field
+  // without `previous` takes Verlet's first-order step q^n + dt rate^n every step: the
+  // leapfrog q^{n-1} + 2 dt rate^n is unstable for a diffusion equation (enthalpy).
   struct IntegratedField {
     std::vector<double> ParticleArrays::*value;
-    std::vector<double> ParticleArrays::*previous;
+    std::vector<double> ParticleArrays::*previous;  // null: first order in Verlet
     std::vector<double> FlowSolver::*rate;
     std::vector<double> FlowSolver::*start;
     bool fluid_only;  // momentum: the fluid's only (boundary particles do not solve it)
@@ -95,8 +144,8 @@ class FlowSolver {
   std::vector<IntegratedField> fields_;
   void verlet_step(double dt);
   void symplectic_step(double dt, StepReport& report);
-  // The walls' prescribed motion at time t and their density floor.
-  void update_boundaries(double t);
+  // The walls' prescribed motion at time t and their density floor; the temperatures.
+  void update_derived_state(double t);
 
   SolverSettings s_;
   ParticleArrays p_;
@@ -106,10 +155,11 @@ class FlowSolver {
   CellList cells_;
   PairView view_;
   FlowRates rates_;
+  HeatRates heat_rates_;
   Movers movers_;  // the rows wall particles at rest gather from (flow_rates.hpp)
   std::vector<std::uint8_t> cell_active_, cell_near_;  // mark_gathering_particles()
-  std::vector<double> ax_, ay_, az_, drho_, visc_max_;
-  std::vector<double> x0_, y0_, z0_, vx0_, vy0_, vz0_, rho0_;  // symplectic: state at n
+  std::vector<double> ax_, ay_, az_, drho_, visc_max_, dh_;
+  std::vector<double> x0_, y0_, z0_, vx0_, vy0_, vz0_, rho0_, h0_;  // symplectic: state at n
 };
 
 }  // namespace solidus::sph

@@ -45,9 +45,16 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
       ->check(cli::non_negative())->capture_default_str()->group(sc);
   app.add_option("--velocity", o.velocity, "Initial fluid velocity \"vx vy [vz]\" [m/s]")->capture_default_str()->group(sc);
   app.add_option("--temperature-C", o.temperature_C,
-                 "Temperature of the scene's particles [degC], carried unchanged (this stage solves no heat "
-                 "equation; their enthalpy is written as 0)")
+                 "Temperature of the scene's particles [degC]: with --material where heat conduction starts "
+                 "from, else carried unchanged (their enthalpy then written as 0)")
       ->check(cli::celsius())->capture_default_str()->group(sc);
+  app.add_option("--block-temperature-C", o.block_temperatures_C,
+                 "Temperature of a fluid block [degC], one per --fluid-block in their order [default: "
+                 "--temperature-C]; repeatable")
+      ->check(cli::celsius())->group(sc);
+  app.add_option("--wall-temperature-C", o.wall_temperature_C,
+                 "Temperature of the tanks' and plates' particles [degC] [default: --temperature-C]")
+      ->check(cli::celsius())->group(sc);
   app.add_option("--drop-height", o.drop_height,
                  "Fluid blocks start this far above their given position, against gravity [m]")
       ->check(cli::non_negative())->capture_default_str()->group(sc);
@@ -87,6 +94,28 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
       ->check(CLI::IsMember({"none", "molteni", "fourtakas"}))->capture_default_str()->group(ph);
   app.add_option("--delta", o.delta, "Density diffusion coefficient delta [1]")->check(cli::non_negative())
       ->capture_default_str()->group(ph);
+
+  auto* ht = "Heat (docs/sph.md#heat)";
+  app.add_option("--material", o.material,
+                 "Material file of the fluid (docs/materials.md): turns heat conduction on (the enthalpy method, "
+                 "seed Eqs. 7-10), k(T) and c_p(T) from its tables [default: no heat]")
+      ->check(CLI::ExistingFile)->group(ht);
+  app.add_option("--wall-material", o.wall_material,
+                 "Material file of the walls (boundary and fe_coupled particles) [default: --material]")
+      ->check(CLI::ExistingFile)->group(ht);
+  app.add_option("--enthalpy-model", o.enthalpy_model,
+                 "H(T): seed (Eqs. 9-10, constant c_p,s / c_p,l) | tabulated (integrated c_p table)")
+      ->check(CLI::IsMember({"seed", "tabulated"}))->capture_default_str()->group(ht);
+  app.add_option("--wall-thermal", o.wall_thermal,
+                 "Walls in the heat exchange: conducting (with their own material), insulated (k = 0) or fixed "
+                 "(they conduct but keep their temperature)")
+      ->capture_default_str()->group(ht);
+  app.add_option("--thermal-dt-factor", o.thermal_dt_factor,
+                 "C of the thermal time-step limit dt <= C rho c_p h^2/k [1], c_p = dH/dT (latent heat included)")
+      ->check(cli::positive())->capture_default_str()->group(ht);
+  app.add_option("--flow", o.flow,
+                 "Solve the flow [bool]; false: heat alone, every particle held where it is (needs --material)")
+      ->capture_default_str()->group(ht);
 
   auto* ts = "Time stepping and stability";
   app.add_option("--integrator", o.integrator, "verlet (one force evaluation per step) or symplectic (two)")

@@ -9,6 +9,7 @@
 #include "core/format.hpp"
 #include "core/units.hpp"
 #include "io/checkpoint.hpp"
+#include "materials/material.hpp"
 #include "sph/particle_io.hpp"
 #include "sph/sph_stage.hpp"
 
@@ -91,11 +92,48 @@ void refuse_scene_options_with_input(const SphOptions& o) {
       {!o.boundary_tanks.empty(), "--boundary-tank"},    {!o.boundary_plates.empty(), "--boundary-plate"},
       {!o.plate_motions.empty(), "--plate-motion"},      {o.wall_layers != d.wall_layers, "--wall-layers"},
       {o.velocity != d.velocity, "--velocity"},          {o.drop_height != d.drop_height, "--drop-height"},
-      {o.hydrostatic != d.hydrostatic, "--hydrostatic"}, {o.temperature_C != d.temperature_C, "--temperature-C"}};
+      {o.hydrostatic != d.hydrostatic, "--hydrostatic"}, {o.temperature_C != d.temperature_C, "--temperature-C"},
+      {!o.block_temperatures_C.empty(), "--block-temperature-C"},
+      {o.wall_temperature_C.has_value(), "--wall-temperature-C"}};
   for (const auto& [differs, name] : given)
     if (differs)
       throw InputError(std::string(name) + ": describes a scene, not used with --input (the particles, their spacing "
                        "and smoothing length come from " + o.input.string() + ")");
+}
+
+// A material file for heat, its H(T) by the model asked for; errors name the option.
+ThermalMaterial thermal_material(const fs::path& file, materials::EnthalpyModel model, const char* option) {
+  try {
+    auto table = std::make_shared<const materials::Material>(materials::load_material(file));
+    std::shared_ptr<const materials::EnthalpyRelation> enthalpy = table->enthalpy(model);
+    return {std::move(table), std::move(enthalpy)};
+  } catch (const InputError& e) {
+    throw InputError(std::string(option) + ": " + e.what());
+  }
+}
+
+// Heat on with --material: the materials, the walls' part, and each particle's enthalpy from its
+// temperature (a seed input's too: H follows from T by this run's relation, so that T(H) = T).
+void set_up_heat(const SphOptions& o, SphSetup& s) {
+  HeatSettings& heat = s.settings.heat;
+  heat.walls = wall_thermal_from_string(o.wall_thermal);
+  heat.dt_factor = o.thermal_dt_factor;
+  if (o.material.empty()) {
+    const SphOptions d;
+    const std::pair<bool, const char*> heat_only[] = {{!o.wall_material.empty(), "--wall-material"},
+                                                     {o.wall_thermal != d.wall_thermal, "--wall-thermal"},
+                                                     {o.enthalpy_model != d.enthalpy_model, "--enthalpy-model"},
+                                                     {o.thermal_dt_factor != d.thermal_dt_factor, "--thermal-dt-factor"}};
+    for (const auto& [given, name] : heat_only)
+      if (given) throw InputError(std::string(name) + ": describes heat conduction, which needs --material FILE");
+    return;
+  }
+  const materials::EnthalpyModel model = materials::enthalpy_model_from_string(o.enthalpy_model);
+  heat.fluid = thermal_material(o.material, model, "--material");
+  heat.wall = o.wall_material.empty() ? heat.fluid : thermal_material(o.wall_material, model, "--wall-material");
+  ParticleArrays& p = s.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.enthalpy[i] = (p.kind[i] == Kind::fluid ? heat.fluid : heat.wall).enthalpy->enthalpy(p.temperature[i]);
 }
 
 }  // namespace
@@ -185,6 +223,8 @@ SphSetup setup_from(const SphOptions& o) {
     spec.drop_height = o.drop_height;
     spec.hydrostatic = o.hydrostatic;
     spec.temperature = units::celsius_to_kelvin(o.temperature_C);
+    for (const double c : o.block_temperatures_C) spec.block_temperatures.push_back(units::celsius_to_kelvin(c));
+    if (o.wall_temperature_C) spec.wall_temperature = units::celsius_to_kelvin(*o.wall_temperature_C);
     s.particles = build_scene(spec, h, st.eos, st.gravity, st.motions);
   }
 
@@ -202,6 +242,8 @@ SphSetup setup_from(const SphOptions& o) {
   // One material for every particle until the heat issue makes them depend on the phase.
   std::fill(s.particles.rho_ref.begin(), s.particles.rho_ref.end(), st.eos.rho_ref);
   std::fill(s.particles.nu.begin(), s.particles.nu.end(), o.viscosity);
+  st.flow = o.flow;
+  set_up_heat(o, s);
   return s;
 }
 

@@ -27,9 +27,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> run_columns() {
-  return {"step", "time", "dt", "dt_binding", "kinetic_energy", "max_speed", "mean_neighbours",
-          "min_density", "max_density"};
+// The "run" series' columns and units; heat on adds its summaries (HeatSummary). In 2D the
+// energies, enthalpy and volume are per metre of depth, as the masses are.
+void add_run_columns(io::Series& series, int dimension, bool heat) {
+  const std::string per_depth = dimension == 2 ? "/m" : "";
+  const std::pair<const char*, std::string> columns[] = {
+      {"step", "1"},          {"time", "s"},           {"dt", "s"},
+      {"dt_binding", "1"},    {"kinetic_energy", "J" + per_depth}, {"max_speed", "m/s"},
+      {"mean_neighbours", "1"}, {"min_density", "kg/m^3"}, {"max_density", "kg/m^3"}};
+  for (const auto& [name, unit] : columns) series.add_column(name, unit);
+  if (!heat) return;
+  const std::pair<const char*, std::string> heat_columns[] = {
+      {"min_temperature", "K"}, {"max_temperature", "K"}, {"total_enthalpy", "J" + per_depth},
+      {"liquid_fraction", "1"}, {"mushy_volume", dimension == 2 ? "m^2" : "m^3"}};
+  for (const auto& [name, unit] : heat_columns) series.add_column(name, unit);
 }
 
 io::SolverState solver_state(const FlowSolver& solver) {
@@ -141,13 +152,8 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   } else {
     writer = std::make_unique<io::CheckpointWriter>(o.output, header);
   }
-  if (series.names.empty()) {
-    // In 2D the energy is per metre of depth, as the masses are.
-    const std::string energy = dimension == 2 ? "J/m" : "J";
-    const std::vector<std::string> units = {"1", "s", "s", "1", energy, "m/s", "1", "kg/m^3", "kg/m^3"};
-    const auto names = run_columns();
-    for (std::size_t c = 0; c < names.size(); ++c) series.add_column(names[c], units[c]);
-  }
+  const bool heat = setup.settings.heat.on();
+  if (series.names.empty()) add_run_columns(series, dimension, heat);
 
   const PairLoopBuild settings_build = setup.settings.terms.build;
   // The particles of --input set the domain's cells and the initial state: what they cannot
@@ -179,9 +185,15 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   };
   auto add_row = [&](const StepReport& r, std::int64_t pairs) {
     const StateSummary s = solver.summary();
-    series.add_row({double(solver.step()), solver.time(), r.dt, double(int(r.binding)), s.kinetic_energy,
-                    s.max_speed, r.force_evaluations ? double(pairs) / (double(r.force_evaluations) * double(n)) : 0.0,
-                    s.min_density, s.max_density});
+    std::vector<double> row = {double(solver.step()), solver.time(), r.dt, double(int(r.binding)), s.kinetic_energy,
+                               s.max_speed,
+                               r.force_evaluations ? double(pairs) / (double(r.force_evaluations) * double(n)) : 0.0,
+                               s.min_density, s.max_density};
+    if (heat) {
+      const HeatSummary t = solver.heat_summary();
+      row.insert(row.end(), {t.min_temperature, t.max_temperature, t.total_enthalpy, t.liquid_fraction, t.mushy_volume});
+    }
+    series.add_row(row);
   };
 
   SphRunSummary sum;

@@ -6,6 +6,7 @@
 /// written so far, its status says why, and a RunError names criterion, particle and step.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,9 @@ struct SphOptions {
   int wall_layers = 0;
   std::string velocity = "0 0 0";  // m/s
   double drop_height = 0.0;        // m
-  double temperature_C = 20.0;     // degC, the scene particles' temperature (carried, not solved)
+  double temperature_C = 20.0;     // degC, the scene particles' temperature
+  std::vector<double> block_temperatures_C;  // degC, one per --fluid-block (empty: temperature_C)
+  std::optional<double> wall_temperature_C;  // degC, tanks and plates (default: temperature_C)
   bool hydrostatic = true;
   std::string domain;              // "x0 y0 [z0] x1 y1 [z1]", m; empty: particles' box + margin
   double domain_margin = 0.25;     // of the largest extent, plus 4 h
@@ -51,6 +54,12 @@ struct SphOptions {
   std::string pair_loop = "auto";
   double max_density_deviation = 0.3;
   double dt_floor = 1e-9;  // s
+  // Heat (off without a material): the enthalpy method, seed Eqs. 7-10.
+  std::filesystem::path material, wall_material;
+  std::string enthalpy_model = "tabulated";
+  std::string wall_thermal = "conducting";
+  double thermal_dt_factor = 0.1;
+  bool flow = true;  // false: heat alone, the particles held where they are
   // Run control.
   double end_time = 1.0;              // s
   std::int64_t max_steps = 0;         // stop at this absolute step number (0: no limit)
@@ -79,7 +88,7 @@ struct SphRunSummary {
     return wall_seconds > 0 ? double(steps) * double(particles) / wall_seconds : 0.0;
   }
   double pairs_per_second() const { return wall_seconds > 0 ? double(pairs) / wall_seconds : 0.0; }
-  int binding_counts[3] = {0, 0, 0};  // steps bound by force, acoustic-viscous, viscous
+  int binding_counts[dt_criterion_count] = {};  // steps bound by each DtCriterion
 };
 
 /// The solver settings and initial particles the options describe (no file written).

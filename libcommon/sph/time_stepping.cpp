@@ -17,6 +17,7 @@ std::string to_string(DtCriterion c) {
     case DtCriterion::force: return "force";
     case DtCriterion::acoustic_viscous: return "acoustic-viscous";
     case DtCriterion::viscous: return "viscous";
+    case DtCriterion::thermal: return "thermal";
   }
   return "?";
 }
@@ -33,6 +34,10 @@ DtChoice choose_dt(const DtCriteria& c, double cfl) {
   if (c.viscous < out.dt) {
     out.dt = c.viscous;
     out.binding = DtCriterion::viscous;
+  }
+  if (c.thermal < out.dt) {
+    out.dt = c.thermal;
+    out.binding = DtCriterion::thermal;
   }
   return out;
 }

@@ -10,7 +10,10 @@
 ///    eps = -(D/rho)^{n+1/2} dt. Two force evaluations per step, second order.
 ///  - dt = min(CFL min(dt_f, dt_cv), 0.125 h^2/nu) (Monaghan & Kos 1999): the force criterion
 ///    dt_f = min_i sqrt(h/|a_i|), the acoustic-viscous dt_cv = min_i h/(c_i + max_j |h v_ij.r_ij/(r^2+eta^2)|),
-///    and the viscous diffusion limit for a laminar viscosity nu.
+///    and the viscous diffusion limit for a laminar viscosity nu;
+///  - with heat conduction, the thermal limit dt_th = C min_i rho_i c_i h^2/k_i (Cleary &
+///    Monaghan 1999's explicit limit; c_i = dH/dT, the apparent heat capacity, so the latent heat
+///    of the mushy zone relaxes it), not scaled by the CFL number: C is its own factor.
 #include <limits>
 #include <string>
 
@@ -20,13 +23,15 @@ enum class Integrator { verlet, symplectic };
 Integrator integrator_from_string(const std::string& s);  // verlet | symplectic
 std::string to_string(Integrator i);
 
-enum class DtCriterion : int { force = 0, acoustic_viscous = 1, viscous = 2 };
+enum class DtCriterion : int { force = 0, acoustic_viscous = 1, viscous = 2, thermal = 3 };
+inline constexpr int dt_criterion_count = 4;
 std::string to_string(DtCriterion c);
 
 struct DtCriteria {
   double force = std::numeric_limits<double>::infinity();             // s, min sqrt(h/|a|)
   double acoustic_viscous = std::numeric_limits<double>::infinity();  // s
   double viscous = std::numeric_limits<double>::infinity();           // s, 0.125 h^2/nu
+  double thermal = std::numeric_limits<double>::infinity();           // s, C rho c h^2/k
 };
 
 struct DtChoice {

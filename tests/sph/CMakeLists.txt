@@ -12,6 +12,7 @@ add_executable(test_sph
   test_kernels.cpp
   test_neighbours.cpp
   test_particle_fields.cpp
+  test_sph_heat.cpp
   test_standing_wave.cpp
 )
 target_include_directories(test_sph PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
