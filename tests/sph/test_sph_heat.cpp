@@ -86,7 +86,7 @@ TEST(SphHeat, InsulatedBlockConservesTotalEnthalpyToRoundOff) {
     o.boundary_tanks = {"0 0 0.024 0.012"};
     o.wall_thermal = "insulated";
     o.flow = flow;
-    o.end_time = 0.1;
+    o.end_time = flow ? 0.04 : 0.1;  // the flow's acoustic step is ~1/9 of the thermal one
     o.snapshot_every = 1;
     o.series_every = 1;
     const auto summary = run_sph(o, sphtest::quiet_context());
@@ -243,5 +243,52 @@ TEST(SphHeat, BadHeatInputIsRefusedNamingTheOption) {
     EXPECT_NE(out.find(option), std::string::npos) << out;
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
     EXPECT_FALSE(std::filesystem::exists(dir / "x.h5"));
+  }
+}
+
+// The walls' parts: fixed walls keep their temperature bit for bit while the liquid loses heat
+// to them; walls of their own material (k 50 against the liquid's 300) conduct, warm, and the
+// total sum m H of liquid and walls is conserved: to 1e-9 of it, below the ~2e-8 relative that
+// the round-off bound of the test above gives for its block of this size (measured 1.8e-12).
+TEST(SphHeat, FixedWallsKeepTheirTemperatureAndConductingWallsConserveTheTotal) {
+  solidus::test::TempDir dir;
+  const auto liquid = write_material(dir / "liquid.csv", 300.0, 300.0);
+  const auto wall = write_material(dir / "wall.csv", 50.0, 50.0);
+  for (const std::string walls : {"fixed", "conducting"}) {
+    SCOPED_TRACE(walls);
+    SphOptions o = two_blocks(liquid, 10, 10, dir / (walls + ".h5"));
+    o.boundary_tanks = {"0 0 0.02 0.012"};
+    o.wall_temperature_C = 1500.0;
+    o.wall_thermal = walls;
+    if (walls == "conducting") o.wall_material = wall;
+    o.flow = false;
+    o.end_time = 0.1;
+    run_sph(o, sphtest::quiet_context());
+    io::CheckpointReader r(o.output, {io::Stage::sph});
+    const auto first = r.read_particles(r.steps().front().step, "fluid");
+    const auto last = r.read_particles(r.steps().back().step, "fluid");
+    ASSERT_EQ(first.size(), last.size());
+    double e0 = 0.0, e1 = 0.0, wall_max = 0.0, fluid_max = 0.0;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      ASSERT_EQ(first.id[i], last.id[i]);
+      e0 += first.mass[i] * first.enthalpy[i];
+      e1 += last.mass[i] * last.enthalpy[i];
+      if (last.kind[i] == 0) {
+        fluid_max = std::max(fluid_max, last.temperature[i]);
+      } else {
+        wall_max = std::max(wall_max, last.temperature[i]);
+        if (walls == "fixed") EXPECT_EQ(last.temperature[i], first.temperature[i]);
+      }
+    }
+    std::printf("[ figure ] %s walls: total enthalpy %.9e -> %.9e J/m, hottest wall %.2f C, hottest liquid %.2f C\n",
+                walls.c_str(), e0, e1, wall_max - kelvin, fluid_max - kelvin);
+    EXPECT_LT(fluid_max, 1580.0 + kelvin);
+    if (walls == "fixed") {
+      EXPECT_LT(e1, e0 - 1e3);  // heat left through the walls (about 2e4 J/m)
+      EXPECT_EQ(wall_max, 1500.0 + kelvin);
+    } else {
+      EXPECT_NEAR(e1, e0, 1e-9 * e0);
+      EXPECT_GT(wall_max, 1500.0 + kelvin + 1.0);
+    }
   }
 }
