@@ -199,23 +199,31 @@ std::string hot_tank(const std::filesystem::path& material, const std::filesyste
 TEST(SphHeat, ResumeAndThreadCountAreBitwiseWithHeat) {
   solidus::test::TempDir dir;
   const auto material = write_material(dir / "liquid.csv", 200.0, 400.0);
-  std::string out;
-  ASSERT_EQ(solidus::test::run_command(hot_tank(material, dir / "one.h5", "--max-steps 120 --threads 1"), &out), 0) << out;
-  ASSERT_EQ(solidus::test::run_command(hot_tank(material, dir / "two.h5", "--max-steps 120 --threads 2"), &out), 0) << out;
-  EXPECT_EQ(solidus::test::h5diff(dir / "one.h5", dir / "two.h5", "/data", &out), 0) << out;
-  EXPECT_EQ(solidus::test::h5diff(dir / "one.h5", dir / "two.h5", "/series", &out), 0) << out;
-  ASSERT_EQ(solidus::test::run_command(hot_tank(material, dir / "part.h5", "--max-steps 60 --threads 1"), &out), 0) << out;
-  ASSERT_EQ(solidus::test::run_command(hot_tank(material, dir / "resumed.h5",
-                                                "--max-steps 120 --threads 2 --resume " + (dir / "part.h5").string()),
-                                       &out), 0) << out;
-  EXPECT_EQ(solidus::test::h5diff(dir / "one.h5", dir / "resumed.h5", "/data", &out), 0) << out;
-  EXPECT_EQ(solidus::test::h5diff(dir / "one.h5", dir / "resumed.h5", "/series", &out), 0) << out;
-  // The run did exchange heat with the walls and move.
-  io::CheckpointReader r(dir / "one.h5", {io::Stage::sph});
-  const auto series = r.read_series("run");
-  EXPECT_LT(series.column("max_temperature").back(), 1580.0 + kelvin);
-  EXPECT_GT(series.column("min_temperature").back(), 1500.0 + kelvin - 1e-9);
-  EXPECT_GT(series.column("kinetic_energy").back(), 0.0);
+  for (const std::string scheme : {"", "--integrator symplectic --enthalpy-model seed"}) {
+    SCOPED_TRACE(scheme.empty() ? "verlet, tabulated H(T)" : scheme);
+    auto run = [&](const std::string& name, const std::string& extra) {
+      std::string out;
+      EXPECT_EQ(solidus::test::run_command(hot_tank(material, dir / name, scheme + " " + extra), &out), 0) << out;
+    };
+    auto equal = [&](const std::string& a, const std::string& b) {
+      std::string out;
+      EXPECT_EQ(solidus::test::h5diff(dir / a, dir / b, "/data", &out), 0) << out;
+      EXPECT_EQ(solidus::test::h5diff(dir / a, dir / b, "/series", &out), 0) << out;
+    };
+    run("one.h5", "--max-steps 120 --threads 1");
+    run("two.h5", "--max-steps 120 --threads 2");
+    equal("one.h5", "two.h5");
+    run("part.h5", "--max-steps 60 --threads 1");
+    run("resumed.h5", "--max-steps 120 --threads 2 --resume " + (dir / "part.h5").string());
+    equal("one.h5", "resumed.h5");
+    // The run did exchange heat with the walls and move.
+    io::CheckpointReader r(dir / "one.h5", {io::Stage::sph});
+    const auto series = r.read_series("run");
+    EXPECT_LT(series.column("max_temperature").back(), 1580.0 + kelvin);
+    EXPECT_GT(series.column("min_temperature").back(), 1500.0 + kelvin - 1e-9);
+    EXPECT_GT(series.column("kinetic_energy").back(), 0.0);
+    for (const char* f : {"one.h5", "two.h5", "part.h5", "resumed.h5"}) std::filesystem::remove(dir / f);
+  }
 }
 
 // Bad heat input: exit 2 and one line naming the option.
