@@ -17,6 +17,25 @@ option(SOLIDUS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # -DSOLIDUS_SKIP="sph;solidus-sph" while one of them is being rewritten.
 set(SOLIDUS_SKIP "" CACHE STRING "Folder names to leave out of the build")
 option(SOLIDUS_WITH_OPENVDB "Build the porosity tool (needs OpenVDB)" ON)
+# Sanitizers for every target (tests/run-sanitizers.sh builds build-asan with address,undefined).
+# Undefined behaviour stops the program, so a test cannot pass over it with a printed warning.
+set(SOLIDUS_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+if(SOLIDUS_SANITIZE)
+  add_compile_options(-fsanitize=${SOLIDUS_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SOLIDUS_SANITIZE})
+  if(SOLIDUS_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+# libFuzzer targets (tests/fuzz): clang only. Every library gets libFuzzer's coverage
+# instrumentation, so the fuzzers are guided by the parsers' branches, not only their own.
+option(SOLIDUS_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(SOLIDUS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SOLIDUS_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 # ---- dependencies (all Debian 12 packages, see pipelines/setup-debian.sh) ----
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

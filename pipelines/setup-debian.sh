@@ -4,6 +4,8 @@
 #   pipelines/setup-debian.sh               what the build, the tests and the cases need
 #   pipelines/setup-debian.sh --benchmarks  also PySPH and OpenFOAM, for the side-by-side SPH benchmark
 #                                           and the cross-checks by other codes (docs/sph.md)
+#   pipelines/setup-debian.sh --sanitizers  also clang and its sanitizer and libFuzzer runtimes, for
+#                                           tests/run-sanitizers.sh (docs/reliability.md)
 set -euo pipefail
 
 PACKAGES=(
@@ -18,6 +20,11 @@ PACKAGES=(
   python3-h5py python3-numpy python3-matplotlib  # docs: reading checkpoints without our code, charts
 )
 
+if [ "${1:-}" = "--sanitizers" ]; then
+  # gcc's ASan/UBSan runtimes come with build-essential; libFuzzer needs clang, whose runtimes
+  # (ASan, UBSan, TSan, libfuzzer) Debian 12 ships in libclang-rt-14-dev.
+  PACKAGES+=(clang libclang-rt-14-dev)
+fi
 if [ "${1:-}" = "--benchmarks" ]; then
   PACKAGES+=(python3-pysph python3-scipy)  # pipelines/benchmarks/pysph_vs_solidus.sh
   PACKAGES+=(openfoam)  # interFoam: cases/dam-break/openfoam_cross_check.py, tests/sph/openfoam_standing_wave.py

@@ -1,0 +1,28 @@
+// libFuzzer target: io::CheckpointReader on an arbitrary file, then every read a later stage or
+// solidus-info makes of it. The contract under test: whatever the bytes, the reader either
+// returns data or throws InputError (any other exception, a crash or a sanitizer report is a
+// finding). Seeds: tests/fuzz/corpus/checkpoint (files written by solidus-mesh/-heat).
+#include <cstddef>
+#include <cstdint>
+
+#include "core/error.hpp"
+#include "fuzz_input_file.hpp"
+#include "io/checkpoint.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const auto path = solidus::fuzz::write_input_file(data, size, ".h5");
+  try {
+    const solidus::io::CheckpointReader reader(path);
+    (void)reader.tool();
+    (void)reader.config();
+    (void)reader.status();
+    (void)reader.provenance();
+    if (reader.has_mesh()) (void)reader.read_mesh();
+    for (const auto& step : reader.steps()) (void)reader.read_snapshot(step.step);
+    for (const auto& name : reader.series_names()) (void)reader.read_series(name);
+    for (const char* solver : {"heat", "sph"})
+      if (reader.has_state(solver)) (void)reader.read_state(solver);
+  } catch (const solidus::InputError&) {
+  }
+  return 0;
+}

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# The sanitizer and fuzz runs (docs/reliability.md); CI runs them after tests/run.sh.
+#   1. build-asan: the unit and verification tests built with AddressSanitizer (leaks included)
+#      and UndefinedBehaviorSanitizer (-O1; the first undefined behaviour stops the program).
+#   2. build-fuzz: the libFuzzer targets of tests/fuzz (clang), each run from its seed corpus
+#      for SOLIDUS_FUZZ_SECONDS (60) seconds.
+# Fails on a failing test, on any sanitizer report (also one from a tool that a test expected
+# to fail: every report is written to a file, and any file fails the run) and on any fuzz finding.
+set -euo pipefail
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=${SOLIDUS_JOBS:-$(nproc)}
+fuzz_seconds=${SOLIDUS_FUZZ_SECONDS:-60}
+bash "$top/pipelines/setup-debian.sh" --sanitizers
+
+sanitized=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
+           "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSOLIDUS_SANITIZE=address,undefined
+           -DSOLIDUS_BUILD_BENCHMARKS=OFF
+           # The tests are listed when ctest runs, not at build time, whose 5 s limit an
+           # instrumented binary on a loaded machine can miss.
+           -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST)
+if command -v ccache >/dev/null; then
+  sanitized+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
+reports=$top/build-asan/sanitizer-reports
+rm -rf "$reports" && mkdir -p "$reports"
+export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
+fail_on_reports() {
+  if [ -n "$(ls -A "$1")" ]; then
+    for f in "$1"/*; do echo "== $f"; cat "$f"; done >&2
+    echo "run-sanitizers: sanitizer reports above ($1)" >&2
+    exit 1
+  fi
+}
+
+echo "== sanitizers: build-asan" >&2
+# Without the porosity stage for now: OpenVDB's headers make its instrumented build the longest
+# part of the run, and solidus-pores is being rewritten (docs/reliability.md, not yet done).
+cmake -S "$top" -B "$top/build-asan" "${sanitized[@]}" -DSOLIDUS_WITH_OPENVDB=OFF >/dev/null
+cmake --build "$top/build-asan" -j "$jobs"
+# Left out under the sanitizers (each takes minutes there; what they cover runs at a smaller size
+# in the tests that remain, see docs/reliability.md):
+heavy='^(SphBuild\.InstructionSetObjectsShareNoCode)$'
+(cd "$top/build-asan" && ctest --output-on-failure -j "$jobs" --timeout 1800 -E "$heavy")
+fail_on_reports "$reports"
+
+echo "== fuzzing: build-fuzz (clang, libFuzzer, ${fuzz_seconds} s per target)" >&2
+cmake -S "$top" -B "$top/build-fuzz" "${sanitized[@]}" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  -DSOLIDUS_FUZZ=ON -DSOLIDUS_WITH_OPENVDB=OFF >/dev/null
+targets=(checkpoint material gmsh config)
+cmake --build "$top/build-fuzz" -j "$jobs" --target "${targets[@]/#/fuzz_}"
+findings=$top/build-fuzz/fuzz-findings
+rm -rf "$findings" && mkdir -p "$findings"
+for t in "${targets[@]}"; do
+  # New inputs go to a scratch corpus in the build folder; the committed seeds stay as they are.
+  scratch=$top/build-fuzz/fuzz-corpus/$t
+  mkdir -p "$scratch"
+  echo "== fuzz_$t" >&2
+  # Reports go to stderr here: libFuzzer saves the input that caused one in $findings.
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$top/build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 \
+      -print_final_stats=1 -artifact_prefix="$findings/$t-" "$scratch" "$top/tests/fuzz/corpus/$t"
+done
+fail_on_reports "$findings"
+echo "run-sanitizers: no sanitizer report, no fuzz finding" >&2
