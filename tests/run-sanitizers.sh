@@ -40,10 +40,15 @@ echo "== sanitizers: build-asan" >&2
 # part of the run, and solidus-pores is being rewritten (docs/reliability.md, not yet done).
 cmake -S "$top" -B "$top/build-asan" "${sanitized[@]}" -DSOLIDUS_WITH_OPENVDB=OFF >/dev/null
 cmake --build "$top/build-asan" -j "$jobs"
-# Left out under the sanitizers (each takes minutes there; what they cover runs at a smaller size
-# in the tests that remain, see docs/reliability.md):
-heavy='^(SphBuild\.InstructionSetObjectsShareNoCode)$'
-(cd "$top/build-asan" && ctest --output-on-failure -j "$jobs" --timeout 1800 -E "$heavy")
+# Left out under the sanitizers (docs/reliability.md says why): the pipeline label (whole chains
+# of stages, minutes each here, and two need solidus-pores) and the longest verification runs
+# (over 30 s each in Release: 3D lattices at rest, dam breaks, the hydrostatic tank, the SPH
+# SIGINT resume, the heating energy balance). Their code runs under the sanitizers in the
+# shorter tests of the same subjects.
+heavy='^(Cases/SphLatticeAtRest\.DisplacementGrowsAtTheRateOfTheLinearAnalysis/3D_.*|SphDamBreak\..*'
+heavy+='|SphHydrostatic\.MidDepthPressureIsRhoGD|SphInterrupt\.SigintKeepsTheSnapshotsAndTheResumeEqualsAnUninterruptedRun'
+heavy+='|HeatingRun\.EnergyBalanceAndControlTracking)$'
+(cd "$top/build-asan" && ctest --output-on-failure -j "$jobs" --timeout 1800 -LE pipeline -E "$heavy")
 fail_on_reports "$reports"
 
 echo "== fuzzing: build-fuzz (clang, libFuzzer, ${fuzz_seconds} s per target)" >&2
@@ -58,10 +63,16 @@ for t in "${targets[@]}"; do
   scratch=$top/build-fuzz/fuzz-corpus/$t
   mkdir -p "$scratch"
   echo "== fuzz_$t" >&2
+  mode=()
+  # libhdf5 1.10.8 (Debian 12) loops for ever on some corrupted files (tests/fuzz/hangs/checkpoint,
+  # docs/reliability.md): in a child process per batch, a hang of the checkpoint target is logged
+  # and the run goes on, while a crash or sanitizer report still ends it.
+  if [ "$t" = checkpoint ]; then mode=(-fork=1 -ignore_timeouts=1 -ignore_ooms=0 -ignore_crashes=0); fi
   # Reports go to stderr here: libFuzzer saves the input that caused one in $findings.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$top/build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 \
-      -print_final_stats=1 -artifact_prefix="$findings/$t-" "$scratch" "$top/tests/fuzz/corpus/$t"
+    "$top/build-fuzz/tests/fuzz/fuzz_$t" "${mode[@]}" -max_total_time="$fuzz_seconds" -timeout=20 \
+      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/$t-" "$scratch" "$top/tests/fuzz/corpus/$t"
 done
+rm -f "$findings"/checkpoint-timeout-*  # the known libhdf5 hang, above
 fail_on_reports "$findings"
 echo "run-sanitizers: no sanitizer report, no fuzz finding" >&2

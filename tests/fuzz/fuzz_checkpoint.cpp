@@ -1,9 +1,13 @@
 // libFuzzer target: io::CheckpointReader on an arbitrary file, then every read a later stage or
 // solidus-info makes of it. The contract under test: whatever the bytes, the reader either
 // returns data or throws InputError (any other exception, a crash or a sanitizer report is a
-// finding). Seeds: tests/fuzz/corpus/checkpoint (files written by solidus-mesh/-heat).
+// finding), and no HDF5 object is left open once the reader is gone. Seeds:
+// tests/fuzz/corpus/checkpoint (files written by solidus-mesh and solidus-sph).
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+
+#include <hdf5.h>
 
 #include "core/error.hpp"
 #include "fuzz_input_file.hpp"
@@ -24,5 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (reader.has_state(solver)) (void)reader.read_state(solver);
   } catch (const solidus::InputError&) {
   }
+  // A handle left open by an error path would keep the file (and its memory) for good.
+  if (H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL) != 0) std::abort();
   return 0;
 }
