@@ -43,11 +43,12 @@ cmake --build "$top/build-asan" -j "$jobs"
 # Left out under the sanitizers (docs/reliability.md says why): the pipeline label (whole chains
 # of stages, minutes each here, and two need solidus-pores) and the longest verification runs
 # (over 30 s each in Release: 3D lattices at rest, dam breaks, the hydrostatic tank, the SPH
-# SIGINT resume, the heating energy balance). Their code runs under the sanitizers in the
+# SIGINT resume, the heating energy balance) and six of the seven tanks at rest (minutes each
+# here; the one at the default h = 1.3 dp runs). Their code runs under the sanitizers in the
 # shorter tests of the same subjects.
 heavy='^(Cases/SphLatticeAtRest\.DisplacementGrowsAtTheRateOfTheLinearAnalysis/3D_.*|SphDamBreak\..*'
 heavy+='|SphHydrostatic\.MidDepthPressureIsRhoGD|SphInterrupt\.SigintKeepsTheSnapshotsAndTheResumeEqualsAnUninterruptedRun'
-heavy+='|HeatingRun\.EnergyBalanceAndControlTracking)$'
+heavy+='|HeatingRun\.EnergyBalanceAndControlTracking|Cases/SphHydrostaticTankAtRest\..*/(1|1\.1|1\.38|1\.5|1\.7|2))$'
 (cd "$top/build-asan" && ctest --output-on-failure -j "$jobs" --timeout 1800 -LE pipeline -E "$heavy")
 fail_on_reports "$reports"
 
