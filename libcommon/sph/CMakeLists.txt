@@ -10,6 +10,7 @@ add_library(solidus_sph STATIC
   neighbour_search.cpp
   particle_io.cpp
   particles.cpp
+  phase_change.cpp
   scene.cpp
   solver.cpp
   sph_options.cpp

@@ -33,7 +33,9 @@ constexpr bool is_real = std::is_floating_point_v<T>;
 
 }  // namespace
 
-particles::ParticleSet snapshot_particles(const ParticleArrays& p, double h, const TaitEos& eos) {
+particles::ParticleSet snapshot_particles(const ParticleArrays& p, double h, const TaitEos& eos,
+                                          const PhaseChangeSettings* phase) {
+  const bool solidifies = phase && phase->on;
   const std::size_t n = p.size();
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
@@ -52,7 +54,15 @@ particles::ParticleSet snapshot_particles(const ParticleArrays& p, double h, con
     TaitEos e = eos;
     e.rho_ref = p.rho_ref[order[k]];
     pressure.values[k] = e.pressure(p.rho[order[k]]);
+    if (solidifies) pressure.values[k] = std::max(pressure.values[k], phase->cavitation_pressure);
   }
+  if (solidifies)
+    for (const auto& [name, field] : {std::pair{"solid_fraction", &p.solid_fraction}, std::pair{"void_fraction", &p.void_fraction}}) {
+      auto& extra = s.extra[name];
+      extra.unit = "1";
+      extra.values.resize(n);
+      for (std::size_t k = 0; k < n; ++k) extra.values[k] = (*field)[order[k]];
+    }
   return s;
 }
 
@@ -90,11 +100,13 @@ ParticleArrays restore_state(const io::SolverState& st, std::size_t n, const std
   const auto& motion = st.integers.at("motion");
   for (std::size_t i = 0; i < n; ++i)
     if (kind[i] < 0 || kind[i] > 2 || motion[i] < -1 || motion[i] > INT32_MAX || !(p.mass[i] > 0.0) ||
-        !(p.rho[i] > 0.0) || !(p.rho_ref[i] > 0.0) || !(p.nu[i] >= 0.0) ||
+        !(p.rho[i] > 0.0) || !(p.rho_ref[i] > 0.0) || !(p.nu[i] >= 0.0) || st.integers.at("rigid")[i] < 0 ||
+        st.integers.at("rigid")[i] > 1 || !(p.solid_fraction[i] >= 0.0 && p.solid_fraction[i] <= 1.0) ||
+        !(p.void_fraction[i] >= 0.0 && p.void_fraction[i] < 1.0) ||
         !std::isfinite(p.x[i] + p.y[i] + p.z[i] + p.vx[i] + p.vy[i] + p.vz[i] + p.rho_prev[i] + p.vx_prev[i] +
                        p.vy_prev[i] + p.vz_prev[i] + p.rho_ref[i] + p.nu[i]))
       throw InputError(file.string() + ": /state/sph: particle " + std::to_string(i) +
-                       " has a kind, motion, mass, density, material, position or velocity no run holds");
+                       " has a kind, motion, mass, density, material, phase, position or velocity no run holds");
   std::vector<std::uint64_t> sorted(p.id);
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())

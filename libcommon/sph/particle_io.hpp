@@ -7,6 +7,7 @@
 #include "io/checkpoint.hpp"
 #include "particles/particle_set.hpp"
 #include "sph/eos.hpp"
+#include "sph/phase_change.hpp"
 #include "sph/particles.hpp"
 
 namespace solidus::sph {
@@ -14,7 +15,10 @@ namespace solidus::sph {
 /// The snapshot of the particles: the fields that have a record, in id order (so that a
 /// snapshot does not depend on the solver's memory order), with the smoothing length h and
 /// the pressure of each particle's equation of state (eos, at the particle's rho_ref) beside.
-particles::ParticleSet snapshot_particles(const ParticleArrays& p, double h, const TaitEos& eos);
+/// With solidification (`phase` not null and on), the pressure is the solver's, held at the
+/// cavitation pressure, and the solid and void fractions are written beside it too.
+particles::ParticleSet snapshot_particles(const ParticleArrays& p, double h, const TaitEos& eos,
+                                          const PhaseChangeSettings* phase = nullptr);
 
 /// Every field of the particles, in memory order, into the resume state (floating-point ones
 /// under reals/, the others under integers/).

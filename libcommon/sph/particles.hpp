@@ -55,7 +55,8 @@ struct ParticleArrays {
   std::vector<Kind> kind;
   std::vector<std::uint64_t> id;
   std::vector<std::int64_t> node_id;  // FE node of fe_coupled particles (carried through)
-  // Carried through from the seeding stage unchanged until the heat issue evolves them.
+  // Heat on: the specific enthalpy is integrated and T = T(H) follows; off, both are carried
+  // through from the seeding stage unchanged.
   std::vector<double> temperature, enthalpy;
   // Material state, per particle because solidification makes it vary from particle to
   // particle: the equation of state's reference density (the solid's where a particle has
@@ -63,6 +64,12 @@ struct ParticleArrays {
   // (rising by orders of magnitude through the mushy zone).
   std::vector<double> rho_ref;  // kg/m^3
   std::vector<double> nu;       // m^2/s
+  // Solidification (phase_change.hpp): the solid fraction of T, the void fraction of unfed
+  // shrinkage, and whether the particle is rigid (held at rest, out of the momentum solve).
+  std::vector<double> solid_fraction, void_fraction;  // 1
+  std::vector<std::uint8_t> rigid;
+  // The reference density when the flow last came to rest (heat-only stepping, solver.hpp).
+  std::vector<double> rest_rho_ref;  // kg/m^3
 
   /// Calls visit(info, array) for every per-particle array, in a fixed order.
   template <class Self, class Visit>
@@ -86,6 +93,10 @@ struct ParticleArrays {
     visit(FieldInfo{"enthalpy", "enthalpy", "J/kg"}, p.enthalpy);
     visit(FieldInfo{"reference_density", nullptr, "kg/m^3"}, p.rho_ref);
     visit(FieldInfo{"kinematic_viscosity", nullptr, "m^2/s"}, p.nu);
+    visit(FieldInfo{"solid_fraction", nullptr, "1"}, p.solid_fraction);
+    visit(FieldInfo{"void_fraction", nullptr, "1"}, p.void_fraction);
+    visit(FieldInfo{"rigid", nullptr, "1"}, p.rigid);
+    visit(FieldInfo{"rest_reference_density", nullptr, "kg/m^3"}, p.rest_rho_ref);
     visit(FieldInfo{"kind", "kind", "1"}, p.kind);
     visit(FieldInfo{"motion", nullptr, "1"}, p.motion);
     visit(FieldInfo{"id", "id", "1"}, p.id);

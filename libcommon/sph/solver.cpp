@@ -29,9 +29,8 @@ struct Min {
 
 }  // namespace
 
-FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, std::int64_t step,
-                       double time)
-    : s_(std::move(settings)), p_(std::move(particles)), step_(step), time_(time) {
+FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, SolverHistory history)
+    : s_(std::move(settings)), p_(std::move(particles)), h_(history) {
   s_.guard.dim = s_.terms.dim;
   if (s_.terms.cells_per_support < 1 || s_.terms.cells_per_support > 4)
     throw InputError("--cells-per-support: expected 1..4, got " + std::to_string(s_.terms.cells_per_support));
@@ -45,20 +44,91 @@ FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, std::i
   view_.resize(n);
   rates_.resize(n);
   if (!s_.flow && !s_.heat.on()) throw InputError("--flow: off, and no --material for heat: nothing to solve");
+  using Over = IntegratedField::Over;
   if (s_.flow)
-    fields_ = {{&ParticleArrays::rho, &ParticleArrays::rho_prev, &FlowSolver::drho_, &FlowSolver::rho0_, false, true},
-               {&ParticleArrays::vx, &ParticleArrays::vx_prev, &FlowSolver::ax_, &FlowSolver::vx0_, true, false},
-               {&ParticleArrays::vy, &ParticleArrays::vy_prev, &FlowSolver::ay_, &FlowSolver::vy0_, true, false},
-               {&ParticleArrays::vz, &ParticleArrays::vz_prev, &FlowSolver::az_, &FlowSolver::vz0_, true, false}};
+    fields_ = {{&ParticleArrays::rho, &ParticleArrays::rho_prev, &FlowSolver::drho_, &FlowSolver::rho0_, Over::all, true},
+               {&ParticleArrays::vx, &ParticleArrays::vx_prev, &FlowSolver::ax_, &FlowSolver::vx0_, Over::moving, false},
+               {&ParticleArrays::vy, &ParticleArrays::vy_prev, &FlowSolver::ay_, &FlowSolver::vy0_, Over::moving, false},
+               {&ParticleArrays::vz, &ParticleArrays::vz_prev, &FlowSolver::az_, &FlowSolver::vz0_, Over::moving, false}};
   if (s_.heat.on()) {
     dh_.assign(n, 0.0);
     if (s_.integrator == Integrator::symplectic) h0_.assign(n, 0.0);
     // Walls that are insulated or fixed keep their enthalpy: only the fluid's is stepped.
     fields_.push_back({&ParticleArrays::enthalpy, nullptr, &FlowSolver::dh_, &FlowSolver::h0_,
-                       s_.heat.walls != WallThermal::conducting, false});
+                       s_.heat.walls != WallThermal::conducting ? Over::fluid : Over::all, false});
     if (!s_.flow && !(thermal_limit(nullptr) < std::numeric_limits<double>::infinity()))
       throw InputError("--flow: off, and no particle conducts (every conductivity is 0): nothing to solve");
   }
+  if (s_.phase.on) {
+    if (!s_.flow || !s_.heat.on()) throw InputError("solidification: needs the flow and heat (--material) on");
+    if (!(s_.phase.solid_viscosity > 0.0)) throw InputError("--solid-viscosity: expected a positive viscosity");
+    if (!(s_.phase.rigid_solid_fraction > 0.0 && s_.phase.rigid_solid_fraction <= 1.0))
+      throw InputError("--rigid-solid-fraction: expected a fraction in (0, 1]");
+    // The liquid's viscosity is looked up in the step loop: a material without one is refused here.
+    (void)liquid_viscosity(*s_.heat.fluid.table, s_.phase, s_.heat.fluid.table->liquidus, s_.eos.rho_ref);
+    update_phase();
+  }
+  if (s_.rest.on()) {
+    if (!s_.flow || !s_.heat.on()) throw InputError("--rest-speed: heat-only stepping at rest needs the flow and heat on");
+    if (!s_.motions.empty()) throw InputError("--rest-speed: walls with a prescribed motion never let the flow rest");
+    if (s_.rest.steps < 1) throw InputError("--rest-steps: expected at least 1");
+    if (!(s_.rest.density_change > 0.0)) throw InputError("--rest-density-change: expected a positive fraction");
+  }
+}
+
+void FlowSolver::update_regime() {
+  const std::size_t n = p_.size();
+  if (h_.heat_only) {
+    // Shrinkage or expansion since the rest would drive a flow: back to full physics.
+    bool wake = false;
+    for (std::size_t i = 0; i < n && !wake; ++i)
+      wake = p_.kind[i] == Kind::fluid && std::abs(p_.rho_ref[i] - p_.rest_rho_ref[i]) > s_.rest.density_change * p_.rest_rho_ref[i];
+    if (wake) {
+      h_.heat_only = false;
+      h_.calm_steps = 0;
+    }
+    return;
+  }
+  double v2_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (moves(i)) v2_max = std::max(v2_max, p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+  h_.calm_steps = v2_max < s_.rest.speed * s_.rest.speed ? h_.calm_steps + 1 : 0;
+  if (h_.calm_steps < s_.rest.steps) return;
+  // At rest: what little speed is left is dropped (at most the rest speed), so that positions
+  // held still and velocities agree.
+  h_.heat_only = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] == Kind::fluid) p_.vx[i] = p_.vy[i] = p_.vz[i] = p_.vx_prev[i] = p_.vy_prev[i] = p_.vz_prev[i] = 0.0;
+    p_.rest_rho_ref[i] = p_.rho_ref[i];
+  }
+}
+
+void FlowSolver::update_phase() {
+  const PhaseChangeSettings& ph = s_.phase;
+  const materials::Material& mat = *s_.heat.fluid.table;
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.kind[i] != Kind::fluid) continue;
+    const double t = p_.temperature[i], fs = solid_fraction(mat, t);
+    p_.solid_fraction[i] = fs;
+    if (ph.shrinkage) p_.rho_ref[i] = phase_reference_density(mat, t);
+    p_.nu[i] = mushy_viscosity(liquid_viscosity(mat, ph, t, p_.rho_ref[i]), ph.solid_viscosity, fs);
+    const bool rigid = fs >= ph.rigid_solid_fraction;
+    // A particle that sets comes to rest: it holds no momentum the integrator could carry on.
+    if (rigid && !p_.rigid[i]) p_.vx[i] = p_.vy[i] = p_.vz[i] = p_.vx_prev[i] = p_.vy_prev[i] = p_.vz_prev[i] = 0.0;
+    p_.rigid[i] = rigid ? 1 : 0;
+    TaitEos eos = s_.eos;
+    eos.rho_ref = p_.rho_ref[i];
+    p_.void_fraction[i] = void_fraction(p_.rho[i], p_.rho_ref[i], cavitation_density(eos, ph.cavitation_pressure));
+  }
+}
+
+void FlowSolver::count_wall_heat(double dt) {
+  double q = 0.0;
+  for (std::size_t i = 0, n = p_.size(); i < n; ++i)
+    if (p_.kind[i] != Kind::fluid) q += p_.mass[i] * dh_[i];
+  h_.wall_heat += dt * q;
 }
 
 const ThermalMaterial& FlowSolver::material_of(std::size_t i) const {
@@ -113,7 +183,7 @@ void FlowSolver::update_temperatures() {
 }
 
 std::optional<BlowUp> FlowSolver::check() const {
-  return check_state(p_, s_.guard, step_, time_);
+  return check_state(p_, s_.guard, h_.step, h_.time);
 }
 
 void FlowSolver::mark_gathering_particles() {
@@ -123,7 +193,7 @@ void FlowSolver::mark_gathering_particles() {
   cell_active_.assign(nc, 0);
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
-    if (p_.kind[m] == Kind::fluid || p_.motion[m] >= 0) cell_active_[cells_.cell[k]] = 1;
+    if (moves(m) || p_.motion[m] >= 0) cell_active_[cells_.cell[k]] = 1;
   }
   const int reach = s_.terms.cells_per_support;
   const int len[3] = {cells_.nx(), cells_.ny(), s_.terms.dim == 3 ? cells_.nz() : 1};
@@ -147,7 +217,7 @@ void FlowSolver::mark_gathering_particles() {
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
-    view_.gathers[k] = (p_.kind[m] == Kind::fluid || p_.motion[m] >= 0) ? 1 : cell_active_[cells_.cell[k]];
+    view_.gathers[k] = (moves(m) || p_.motion[m] >= 0) ? 1 : cell_active_[cells_.cell[k]];
   }
 }
 
@@ -156,6 +226,8 @@ std::int64_t FlowSolver::evaluate_rates() {
   cells_.build(p_, grid_);
   const double lx = s_.guard.domain.lo[0], ly = s_.guard.domain.lo[1],
                lz = s_.terms.dim == 3 ? s_.guard.domain.lo[2] : 0.0;
+  const bool cavitates = s_.phase.on;
+  const double p_cav = s_.phase.cavitation_pressure;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
@@ -171,17 +243,20 @@ std::int64_t FlowSolver::evaluate_rates() {
     const double rho = p_.rho[m];
     // Tait with gamma = 7 by repeated squaring; the sound speed c0 (rho/rho_ref)^3.
     const double r = rho * inv_rho_ref, r2 = r * r, r3 = r2 * r;
-    const double pressure = eos.gamma == 7.0 ? b * (r3 * r3 * r - 1.0) : eos.pressure(rho);
+    double pressure = eos.gamma == 7.0 ? b * (r3 * r3 * r - 1.0) : eos.pressure(rho);
+    // Solidification: a melt that cannot be fed stops being pulled at the cavitation pressure.
+    if (cavitates) pressure = std::max(pressure, p_cav);
     view_.rho[k] = float(rho);
     view_.p_over_rho2[k] = float(pressure / (rho * rho));
     view_.sound_speed[k] = float(eos.gamma == 7.0 ? eos.c0 * r3 : eos.sound_speed(rho));
     view_.mass[k] = float(p_.mass[m]);
-    view_.fluid[k] = p_.kind[m] == Kind::fluid ? 1.0f : 0.0f;
+    // A rigid solid acts on the flow as a wall of its own material (a dynamic boundary particle).
+    view_.fluid[k] = moves(m) ? 1.0f : 0.0f;
     view_.nu[k] = float(p_.nu[m]);
   }
   const bool heat = s_.heat.on();
   if (heat) fill_heat_view();
-  if (!s_.flow) {
+  if (!flowing()) {
     const std::int64_t pairs = compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) dh_[cells_.order[k]] = double(heat_rates_.dh_dt[k]);
@@ -197,7 +272,7 @@ std::int64_t FlowSolver::evaluate_rates() {
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
-    const bool fluid = p_.kind[m] == Kind::fluid;
+    const bool fluid = moves(m);
     ax_[m] = fluid ? double(rates_.ax[k]) + gx : 0.0;
     ay_[m] = fluid ? double(rates_.ay[k]) + gy : 0.0;
     az_[m] = fluid ? double(rates_.az[k]) + gz : 0.0;
@@ -213,7 +288,7 @@ DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
   DtCriteria c;
   std::size_t thermal_at = 0;
   if (s_.heat.on()) c.thermal = thermal_limit(&thermal_at);
-  if (!s_.flow) {
+  if (!flowing()) {
     if (binding_particle) *binding_particle = thermal_at;
     return c;
   }
@@ -229,7 +304,7 @@ DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
     double nu = 0.0;
 #pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
-      if (p_.kind[i] == Kind::fluid) {
+      if (moves(i)) {
         const double acc = std::sqrt(ax_[i] * ax_[i] + ay_[i] * ay_[i] + az_[i] * az_[i]);
         if (acc > 0.0) f.take(std::sqrt(h / acc), i);
       }
@@ -258,23 +333,28 @@ DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
   return c;
 }
 
-std::optional<BlowUp> FlowSolver::advance(StepReport& report) {
-  if (s_.reorder_every > 0 && step_ % s_.reorder_every == 0) p_.permute(space_filling_order(p_, grid_));
+std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until) {
+  if (s_.reorder_every > 0 && h_.step % s_.reorder_every == 0) p_.permute(space_filling_order(p_, grid_));
   report = StepReport{};
   report.pairs = evaluate_rates();
   report.force_evaluations = 1;
   std::size_t binding_particle = 0;
-  const DtChoice choice = choose_dt(criteria(&binding_particle), s_.cfl);
+  DtChoice choice = choose_dt(criteria(&binding_particle), s_.cfl);
+  const bool lands = h_.heat_only && until > h_.time && until - h_.time <= choice.dt;
+  if (lands) choice.dt = until - h_.time;
   report.dt = choice.dt;
   report.binding = choice.binding;
-  if (auto bad = check_dt(choice.dt, s_.guard, p_, binding_particle, step_, time_, to_string(choice.binding)))
+  if (auto bad = check_dt(choice.dt, s_.guard, p_, binding_particle, h_.step, h_.time, to_string(choice.binding)))
     return bad;
   if (s_.integrator == Integrator::verlet)
     verlet_step(choice.dt);
   else
     symplectic_step(choice.dt, report);
-  ++step_;
-  return check_state(p_, s_.guard, step_, time_);
+  ++h_.step;
+  if (lands) h_.time = until;  // exactly, not to the rounding of time + (until - time)
+  report.heat_only = h_.heat_only;
+  if (s_.rest.on()) update_regime();
+  return check_state(p_, s_.guard, h_.step, h_.time);
 }
 
 void FlowSolver::update_derived_state(double t) {
@@ -283,40 +363,43 @@ void FlowSolver::update_derived_state(double t) {
     clamp_boundary_density(p_);
   }
   if (s_.heat.on()) update_temperatures();
+  if (s_.phase.on) update_phase();
 }
 
 void FlowSolver::verlet_step(double dt) {
   const std::size_t n = p_.size();
-  const bool first_order = s_.verlet_correction_every <= 1 || step_ % s_.verlet_correction_every == 0;
+  const bool first_order = s_.verlet_correction_every <= 1 || h_.step % s_.verlet_correction_every == 0;
   // Positions first: they take the velocity at n.
   const double half_dt2 = 0.5 * dt * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!s_.flow || p_.kind[i] != Kind::fluid) continue;
+    if (!flowing() || !moves(i)) continue;
     p_.x[i] += dt * p_.vx[i] + half_dt2 * ax_[i];
     p_.y[i] += dt * p_.vy[i] + half_dt2 * ay_[i];
     p_.z[i] += dt * p_.vz[i] + half_dt2 * az_[i];
   }
   for (const IntegratedField& f : fields_) {
+    if (!flowing() && f.value != &ParticleArrays::enthalpy) continue;
     std::vector<double>& q = p_.*f.value;
     const std::vector<double>& rate = this->*f.rate;
     if (!f.previous) {
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i)
-        if (!f.fluid_only || p_.kind[i] == Kind::fluid) q[i] += dt * rate[i];
+        if (f.steps(p_, i)) q[i] += dt * rate[i];
       continue;
     }
     std::vector<double>& q_prev = p_.*f.previous;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      if (f.fluid_only && p_.kind[i] != Kind::fluid) continue;
+      if (!f.steps(p_, i)) continue;
       const double q_new = first_order ? q[i] + dt * rate[i] : q_prev[i] + 2.0 * dt * rate[i];
       q_prev[i] = q[i];
       q[i] = q_new;
     }
   }
-  time_ += dt;
-  update_derived_state(time_);
+  if (s_.heat.on()) count_wall_heat(dt);
+  h_.time += dt;
+  update_derived_state(h_.time);
 }
 
 void FlowSolver::symplectic_step(double dt, StepReport& report) {
@@ -328,27 +411,29 @@ void FlowSolver::symplectic_step(double dt, StepReport& report) {
     x0_[i] = p_.x[i];
     y0_[i] = p_.y[i];
     z0_[i] = p_.z[i];
-    if (!s_.flow || p_.kind[i] != Kind::fluid) continue;
+    if (!flowing() || !moves(i)) continue;
     p_.x[i] += hdt * p_.vx[i];
     p_.y[i] += hdt * p_.vy[i];
     p_.z[i] += hdt * p_.vz[i];
   }
   for (const IntegratedField& f : fields_) {
+    if (!flowing() && f.value != &ParticleArrays::enthalpy) continue;
     std::vector<double>& q = p_.*f.value;
     std::vector<double>& q0 = this->*f.start;
     const std::vector<double>& rate = this->*f.rate;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       q0[i] = q[i];
-      if (f.fluid_only && p_.kind[i] != Kind::fluid) continue;
+      if (!f.steps(p_, i)) continue;
       q[i] += hdt * rate[i];
     }
   }
-  update_derived_state(time_ + hdt);
+  update_derived_state(h_.time + hdt);
   report.pairs += evaluate_rates();
   report.force_evaluations = 2;
   // Corrector with the rates at n + 1/2; positions last: they take the velocities at n and n+1.
   for (const IntegratedField& f : fields_) {
+    if (!flowing() && f.value != &ParticleArrays::enthalpy) continue;
     std::vector<double>& q = p_.*f.value;
     std::vector<double>* q_prev = f.previous ? &(p_.*f.previous) : nullptr;
     const std::vector<double>& q0 = this->*f.start;
@@ -359,7 +444,7 @@ void FlowSolver::symplectic_step(double dt, StepReport& report) {
         const double eps = -rate[i] / q[i] * dt;
         q[i] = q0[i] * (2.0 - eps) / (2.0 + eps);
       } else {
-        if (f.fluid_only && p_.kind[i] != Kind::fluid) continue;
+        if (!f.steps(p_, i)) continue;
         q[i] = q0[i] + dt * rate[i];
       }
       if (q_prev) (*q_prev)[i] = q[i];
@@ -367,13 +452,14 @@ void FlowSolver::symplectic_step(double dt, StepReport& report) {
   }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (!s_.flow || p_.kind[i] != Kind::fluid) continue;
+    if (!flowing() || !moves(i)) continue;
     p_.x[i] = x0_[i] + hdt * (vx0_[i] + p_.vx[i]);
     p_.y[i] = y0_[i] + hdt * (vy0_[i] + p_.vy[i]);
     p_.z[i] = z0_[i] + hdt * (vz0_[i] + p_.vz[i]);
   }
-  time_ += dt;
-  update_derived_state(time_);
+  if (s_.heat.on()) count_wall_heat(dt);  // the corrector's rates, at n + 1/2
+  h_.time += dt;
+  update_derived_state(h_.time);
 }
 
 StateSummary FlowSolver::summary() const {
@@ -410,8 +496,11 @@ HeatSummary FlowSolver::heat_summary() const {
     if (p_.kind[i] != Kind::fluid) continue;
     fluid_mass += m;
     liquid_mass += m * mat.liquid_fraction(t);
+    s.void_volume += p_.void_fraction[i] * m / p_.rho[i];
   }
   s.liquid_fraction = fluid_mass > 0.0 ? liquid_mass / fluid_mass : 0.0;
+  s.solid_fraction = fluid_mass > 0.0 ? 1.0 - s.liquid_fraction : 0.0;
+  s.wall_heat = h_.wall_heat;
   return s;
 }
 

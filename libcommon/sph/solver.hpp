@@ -11,6 +11,7 @@
 /// velocities: a new integrated field is one entry in that list, not a fourth copy of each branch.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@
 #include "sph/flow_rates.hpp"
 #include "sph/neighbour_search.hpp"
 #include "sph/particles.hpp"
+#include "sph/phase_change.hpp"
 #include "sph/time_stepping.hpp"
 
 namespace solidus::sph {
@@ -51,6 +53,29 @@ struct HeatSettings {
   bool on() const { return fluid.enthalpy != nullptr; }
 };
 
+/// Heat-only stepping of a flow at rest (model no more than the scene needs): after `steps` full
+/// steps in which no fluid particle is faster than `speed`, the fluid is set at rest and only heat
+/// is solved, at the thermal time step; full physics returns as soon as something could drive a
+/// flow: a particle's reference density (shrinkage, thermal expansion) moving by more than
+/// `density_change` from its value at rest. Nothing else can: gravity is balanced at rest and
+/// walls with prescribed motion keep the solver out of it. Off at speed 0.
+struct RestSettings {
+  double speed = 0.0;             // m/s
+  int steps = 50;                 // 1
+  double density_change = 1e-4;   // 1, relative
+  bool on() const { return speed > 0.0; }
+};
+
+/// Where a run stands between steps (the resume state holds it, so that a resumed run continues
+/// exactly): step and time, the walls' heat so far, and the heat-only regime.
+struct SolverHistory {
+  std::int64_t step = 0;
+  double time = 0.0;               // s
+  double wall_heat = 0.0;          // J (per metre in 2D)
+  bool heat_only = false;          // RestSettings: stepping heat alone at present
+  std::int64_t calm_steps = 0;     // consecutive full steps under the rest speed
+};
+
 struct SolverSettings {
   FlowTermsConfig terms;                   // dimension, kernel, h, viscosity, density diffusion
   // c0 and gamma = 7. Its rho_ref is the scene's, from which setup gives each particle its
@@ -64,9 +89,13 @@ struct SolverSettings {
   GuardSettings guard;                     // domain box, density band, dt floor
   std::vector<PrescribedMotion> motions;   // indexed by ParticleArrays::motion
   HeatSettings heat;
+  // Solidification of the fluid (heat and flow on): viscosity, rigid solids, shrinkage and
+  // cavitation from each particle's phase (phase_change.hpp).
+  PhaseChangeSettings phase;
   // false: positions, velocities and densities stay as they are and only heat is solved (a
   // scene with nothing to flow; dt is then the thermal limit alone).
   bool flow = true;
+  RestSettings rest;
 };
 
 /// What one step did (for the run series and the progress line).
@@ -75,6 +104,7 @@ struct StepReport {
   DtCriterion binding = DtCriterion::acoustic_viscous;
   std::int64_t pairs = 0;        // neighbour pairs gathered, summed over the step's force evaluations
   int force_evaluations = 0;
+  bool heat_only = false;        // the step solved heat alone (RestSettings)
 };
 
 /// Whole-state summaries (serial sums in memory order: deterministic).
@@ -89,21 +119,26 @@ struct HeatSummary {
   double min_temperature = 0.0, max_temperature = 0.0;  // K
   double total_enthalpy = 0.0;   // J, sum m H (per metre of depth in 2D)
   double liquid_fraction = 0.0;  // 1, mass-weighted over the fluid particles
+  double solid_fraction = 0.0;   // 1, mass-weighted over the fluid particles
   double mushy_volume = 0.0;     // m^3 (m^2 in 2D), sum m/rho over T_s < T < T_l of each one's material
+  double void_volume = 0.0;      // m^3 (m^2 in 2D), sum of void_fraction m/rho (fluid)
+  double wall_heat = 0.0;        // J (per metre in 2D): heat the walls took from the start (stepped rates)
 };
 
 class FlowSolver {
  public:
-  FlowSolver(SolverSettings settings, ParticleArrays particles, std::int64_t step = 0,
-             double time = 0.0);
+  FlowSolver(SolverSettings settings, ParticleArrays particles, SolverHistory history = {});
 
   /// Advances one step. Returns the blow-up if the guard fired (the state is then not to be
-  /// trusted; the caller keeps its last snapshot).
-  std::optional<BlowUp> advance(StepReport& report);
+  /// trusted; the caller keeps its last snapshot). A heat-only step (RestSettings), up to a
+  /// thousand acoustic ones long, ends at `until` (the next snapshot or the end) if it would
+  /// pass it; full steps are never shortened.
+  std::optional<BlowUp> advance(StepReport& report, double until = std::numeric_limits<double>::infinity());
 
   const ParticleArrays& particles() const { return p_; }
-  std::int64_t step() const { return step_; }
-  double time() const { return time_; }
+  std::int64_t step() const { return h_.step; }
+  double time() const { return h_.time; }
+  const SolverHistory& history() const { return h_; }
   const SolverSettings& settings() const { return s_; }
   StateSummary summary() const;
   HeatSummary heat_summary() const;  // heat on only
@@ -121,6 +156,16 @@ class FlowSolver {
   // and conductivity columns; the thermal limit; T = T(H) where H is integrated.
   const ThermalMaterial& material_of(std::size_t i) const;
   bool conducts(std::size_t i) const;
+  // A fluid particle that is not rigid: it solves momentum and its position moves.
+  bool moves(std::size_t i) const { return p_.kind[i] == Kind::fluid && !p_.rigid[i]; }
+  // Solid fraction, viscosity, reference density, rigidity and void fraction from T and rho.
+  void update_phase();
+  // Adds dt * sum over walls of m dH/dt (the heat the walls take in this step) to wall_heat_.
+  void count_wall_heat(double dt);
+  // The flow is solved in this step: on, and not in a heat-only stretch.
+  bool flowing() const { return s_.flow && !h_.heat_only; }
+  // RestSettings: enters or leaves the heat-only regime after a step.
+  void update_regime();
   void fill_heat_view();
   double thermal_limit(std::size_t* at) const;
   void update_temperatures();
@@ -134,7 +179,12 @@ class FlowSolver {
     std::vector<double> ParticleArrays::*previous;  // null: first order in Verlet
     std::vector<double> FlowSolver::*rate;
     std::vector<double> FlowSolver::*start;
-    bool fluid_only;  // momentum: the fluid's only (boundary particles do not solve it)
+    // Which particles step it: all; the fluid (enthalpy with walls that keep theirs); the
+    // particles that move (momentum: neither walls nor rigid solids solve it).
+    enum class Over { all, fluid, moving } over;
+    bool steps(const ParticleArrays& p, std::size_t i) const {
+      return over == Over::all || (over == Over::fluid ? p.kind[i] == Kind::fluid : p.kind[i] == Kind::fluid && !p.rigid[i]);
+    }
     // Density: the symplectic corrector q^n (2 - eps)/(2 + eps), eps = -(rate/q)^{n+1/2} dt,
     // which conserves mass exactly for a linear rate; others: q^n + dt rate^{n+1/2}.
     bool corrected_as_density;
@@ -149,8 +199,7 @@ class FlowSolver {
 
   SolverSettings s_;
   ParticleArrays p_;
-  std::int64_t step_ = 0;
-  double time_ = 0.0;
+  SolverHistory h_;
   CellGrid grid_;
   CellList cells_;
   PairView view_;

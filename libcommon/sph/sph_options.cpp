@@ -70,7 +70,8 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
 
   auto* ph = "Physics";
   app.add_option("--rho-ref", o.rho_ref,
-                 "Reference density [kg/m^3] (0: 1000 for a scene, the fluid particles' mean for --input)")
+                 "Reference density [kg/m^3] (0: for a scene 1000, or with --material its density at --temperature-C; "
+                 "the fluid particles' mean for --input)")
       ->check(cli::non_negative())->capture_default_str()->group(ph);
   app.add_option("--sound-speed", o.sound_speed, "Speed of sound c0 of the Tait equation of state [m/s]")
       ->check(cli::positive())->capture_default_str()->group(ph);
@@ -117,9 +118,45 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
                  "Solve the flow [bool]; false: heat alone, every particle held where it is (needs --material)")
       ->capture_default_str()->group(ht);
 
+  auto* so = "Solidification (with --material and the flow; docs/sph.md#solidification)";
+  app.add_option("--solidification", o.solidification,
+                 "Let the fluid's phase set its viscosity, rigidity and reference density [bool]")
+      ->capture_default_str()->group(so);
+  app.add_option("--liquid-viscosity", o.liquid_viscosity,
+                 "Kinematic viscosity of the liquid [m^2/s] (0: the material's mu column at max(T, T_l) over rho)")
+      ->check(cli::non_negative())->capture_default_str()->group(so);
+  app.add_option("--solid-viscosity", o.solid_viscosity,
+                 "Kinematic viscosity of the solid pseudo-fluid, reached log-linearly in the solid fraction "
+                 "[m^2/s] (0: h c0/(8 CFL), the largest whose explicit limit does not bind the step)")
+      ->check(cli::non_negative())->capture_default_str()->group(so);
+  app.add_option("--rigid-solid-fraction", o.rigid_solid_fraction,
+                 "Particles at or above this solid fraction are rigid: held at rest, out of the momentum "
+                 "solve, a wall to the flow [1], in (0, 1]")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(so);
+  app.add_option("--shrinkage", o.shrinkage,
+                 "Reference density from the material's rho(max(T, T_s)), so that freezing steel contracts "
+                 "[bool]; false: the scene's --rho-ref")
+      ->capture_default_str()->group(so);
+  app.add_option("--cavitation-pressure", o.cavitation_pressure,
+                 "Gauge pressure below which the melt is not pulled further and unfed shrinkage is void [Pa] "
+                 "(default: -1 atm, absolute zero under one atmosphere)")
+      ->capture_default_str()->group(so);
+  app.add_option("--rest-speed", o.rest_speed,
+                 "Heat-only stepping at rest: once no fluid particle is faster than this for --rest-steps steps, "
+                 "the flow is set at rest and heat alone is stepped at the thermal time step, until a reference "
+                 "density moves by --rest-density-change [m/s] (0: off)")
+      ->check(cli::non_negative())->capture_default_str()->group(so);
+  app.add_option("--rest-steps", o.rest_steps, "Full steps under --rest-speed before heat-only stepping [1]")
+      ->check(cli::positive())->capture_default_str()->group(so);
+  app.add_option("--rest-density-change", o.rest_density_change,
+                 "Relative change of a particle's reference density since the rest that returns to full physics [1]")
+      ->check(cli::positive())->capture_default_str()->group(so);
+
   auto* ts = "Time stepping and stability";
-  app.add_option("--integrator", o.integrator, "verlet (one force evaluation per step) or symplectic (two)")
-      ->check(CLI::IsMember({"verlet", "symplectic"}))->capture_default_str()->group(ts);
+  app.add_option("--integrator", o.integrator,
+                 "verlet (one force evaluation per step), symplectic (two) or auto: verlet, symplectic with "
+                 "solidification (Verlet's leapfrog step grows the viscous diffusion of the mushy zone)")
+      ->check(CLI::IsMember({"auto", "verlet", "symplectic"}))->capture_default_str()->group(ts);
   app.add_option("--verlet-correction-every", o.verlet_correction_every,
                  "Steps between Verlet's first-order correction steps [1]")->check(cli::positive())
       ->capture_default_str()->group(ts);

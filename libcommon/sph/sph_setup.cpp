@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -101,6 +102,15 @@ void refuse_scene_options_with_input(const SphOptions& o) {
                        "and smoothing length come from " + o.input.string() + ")");
 }
 
+// The density of --material at temperature t.
+double material_density(const fs::path& file, double t) {
+  try {
+    return materials::load_material(file).density(t);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--material: ") + e.what());
+  }
+}
+
 // A material file for heat, its H(T) by the model asked for; errors name the option.
 ThermalMaterial thermal_material(const fs::path& file, materials::EnthalpyModel model, const char* option) {
   try {
@@ -114,7 +124,50 @@ ThermalMaterial thermal_material(const fs::path& file, materials::EnthalpyModel 
 
 // Heat on with --material: the materials, the walls' part, and each particle's enthalpy from its
 // temperature (a seed input's too: H follows from T by this run's relation, so that T(H) = T).
-void set_up_heat(const SphOptions& o, SphSetup& s) {
+// Solidification with heat and flow on: its settings, and a scene's fluid at the material's density
+// of its temperature (mass and density scaled alike, so that each particle keeps its volume and
+// its ratio to the reference density: the hydrostatic start holds).
+void set_up_solidification(const SphOptions& o, SphSetup& s, bool from_scene) {
+  PhaseChangeSettings& ph = s.settings.phase;
+  ph.on = o.solidification && o.flow;
+  if (!ph.on) return;
+  if (o.viscosity != SphOptions{}.viscosity)
+    throw InputError("--viscosity: with solidification the liquid's viscosity is --liquid-viscosity (or the material's mu)");
+  ph.liquid_viscosity = o.liquid_viscosity;
+  ph.solid_viscosity = o.solid_viscosity > 0.0 ? o.solid_viscosity : s.settings.terms.h * o.sound_speed / (8.0 * o.cfl);
+  ph.rigid_solid_fraction = o.rigid_solid_fraction;
+  ph.shrinkage = o.shrinkage;
+  ph.cavitation_pressure = o.cavitation_pressure;
+  TaitEos eos = s.settings.eos;
+  double beyond_tension_limit = 0.0;  // Pa: the least -B a particle's p_cav lies beyond (0: none)
+  ParticleArrays& p = s.particles;
+  const materials::Material& mat = *s.settings.heat.fluid.table;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    if (ph.shrinkage && from_scene) {
+      const double rho_ref = phase_reference_density(mat, p.temperature[i]), r = rho_ref / p.rho_ref[i];
+      p.rho[i] *= r;
+      p.rho_prev[i] *= r;
+      p.mass[i] *= r;
+      p.rho_ref[i] = rho_ref;
+    }
+    eos.rho_ref = ph.shrinkage ? phase_reference_density(mat, p.temperature[i]) : p.rho_ref[i];
+    if (o.cavitation_pressure <= -eos.b()) beyond_tension_limit = std::min(beyond_tension_limit, -eos.b());
+  }
+  // Tait's pressure never falls below -B = -c0^2 rho_ref / 7: a cavitation pressure beyond it is
+  // never reached, and no void opens. Asked for, that is an error; as the default (a scene with a
+  // low sound speed, where only heat matters), a note.
+  if (beyond_tension_limit < 0.0) {
+    const std::string what = "--cavitation-pressure: " + format_g(o.cavitation_pressure) +
+                             " Pa lies beyond the equation of state's tension limit -B = " +
+                             format_g(beyond_tension_limit) + " Pa at --sound-speed " + format_g(o.sound_speed) + " m/s";
+    if (o.cavitation_pressure != SphOptions{}.cavitation_pressure)
+      throw InputError(what + ": raise the sound speed or the pressure");
+    std::fprintf(stderr, "solidus-sph: note: %s: no void opens (raise the sound speed for shrinkage porosity)\n", what.c_str());
+  }
+}
+
+void set_up_heat(const SphOptions& o, SphSetup& s, bool from_scene) {
   HeatSettings& heat = s.settings.heat;
   heat.walls = wall_thermal_from_string(o.wall_thermal);
   heat.dt_factor = o.thermal_dt_factor;
@@ -123,9 +176,14 @@ void set_up_heat(const SphOptions& o, SphSetup& s) {
     const std::pair<bool, const char*> heat_only[] = {{!o.wall_material.empty(), "--wall-material"},
                                                      {o.wall_thermal != d.wall_thermal, "--wall-thermal"},
                                                      {o.enthalpy_model != d.enthalpy_model, "--enthalpy-model"},
-                                                     {o.thermal_dt_factor != d.thermal_dt_factor, "--thermal-dt-factor"}};
+                                                     {o.thermal_dt_factor != d.thermal_dt_factor, "--thermal-dt-factor"},
+                                                     {o.liquid_viscosity != d.liquid_viscosity, "--liquid-viscosity"},
+                                                     {o.solid_viscosity != d.solid_viscosity, "--solid-viscosity"},
+                                                     {o.rigid_solid_fraction != d.rigid_solid_fraction, "--rigid-solid-fraction"},
+                                                     {o.shrinkage != d.shrinkage, "--shrinkage"},
+                                                     {o.cavitation_pressure != d.cavitation_pressure, "--cavitation-pressure"}};
     for (const auto& [given, name] : heat_only)
-      if (given) throw InputError(std::string(name) + ": describes heat conduction, which needs --material FILE");
+      if (given) throw InputError(std::string(name) + ": describes heat conduction or solidification, which need --material FILE");
     return;
   }
   const materials::EnthalpyModel model = materials::enthalpy_model_from_string(o.enthalpy_model);
@@ -134,6 +192,7 @@ void set_up_heat(const SphOptions& o, SphSetup& s) {
   ParticleArrays& p = s.particles;
   for (std::size_t i = 0; i < p.size(); ++i)
     p.enthalpy[i] = (p.kind[i] == Kind::fluid ? heat.fluid : heat.wall).enthalpy->enthalpy(p.temperature[i]);
+  set_up_solidification(o, s, from_scene);
 }
 
 }  // namespace
@@ -177,7 +236,11 @@ SphSetup setup_from(const SphOptions& o) {
     st.eos.rho_ref = rho_ref;
   } else {
     s.species = o.species.empty() ? "fluid" : o.species;
-    st.eos.rho_ref = o.rho_ref > 0.0 ? o.rho_ref : 1000.0;
+    // With a material, the scene's default is the material's density at the scene's temperature
+    // (the walls keep it; solidification gives the fluid its own).
+    st.eos.rho_ref = o.rho_ref > 0.0      ? o.rho_ref
+                     : o.material.empty() ? 1000.0
+                                          : material_density(o.material, units::celsius_to_kelvin(o.temperature_C));
   }
   st.eos.c0 = o.sound_speed;
   st.terms.h = h;
@@ -190,7 +253,8 @@ SphSetup setup_from(const SphOptions& o) {
   DensityDiffusionTerm& dd = st.terms.diffusion_term;
   dd.coefficient = float(2.0 * o.delta * h * o.sound_speed);
   dd.set_hydrostatic(st.eos.rho_ref, st.eos.b(), st.eos.gamma, st.gravity.data(), 2.0 * h);
-  st.integrator = integrator_from_string(o.integrator);
+  st.integrator = integrator_from_string(o.integrator != "auto" ? o.integrator
+                                         : o.solidification && o.flow && !o.material.empty() ? "symplectic" : "verlet");
   st.verlet_correction_every = o.verlet_correction_every;
   st.cfl = o.cfl;
   st.reorder_every = o.reorder_every;
@@ -243,7 +307,8 @@ SphSetup setup_from(const SphOptions& o) {
   std::fill(s.particles.rho_ref.begin(), s.particles.rho_ref.end(), st.eos.rho_ref);
   std::fill(s.particles.nu.begin(), s.particles.nu.end(), o.viscosity);
   st.flow = o.flow;
-  set_up_heat(o, s);
+  st.rest = {o.rest_speed, o.rest_steps, o.rest_density_change};
+  set_up_heat(o, s, !from_input);
   return s;
 }
 

@@ -29,7 +29,7 @@ namespace {
 
 // The "run" series' columns and units; heat on adds its summaries (HeatSummary). In 2D the
 // energies, enthalpy and volume are per metre of depth, as the masses are.
-void add_run_columns(io::Series& series, int dimension, bool heat) {
+void add_run_columns(io::Series& series, int dimension, bool heat, bool phase) {
   const std::string per_depth = dimension == 2 ? "/m" : "";
   const std::pair<const char*, std::string> columns[] = {
       {"step", "1"},          {"time", "s"},           {"dt", "s"},
@@ -39,15 +39,22 @@ void add_run_columns(io::Series& series, int dimension, bool heat) {
   if (!heat) return;
   const std::pair<const char*, std::string> heat_columns[] = {
       {"min_temperature", "K"}, {"max_temperature", "K"}, {"total_enthalpy", "J" + per_depth},
-      {"liquid_fraction", "1"}, {"mushy_volume", dimension == 2 ? "m^2" : "m^3"}};
+      {"liquid_fraction", "1"}, {"mushy_volume", dimension == 2 ? "m^2" : "m^3"}, {"wall_heat", "J" + per_depth}};
   for (const auto& [name, unit] : heat_columns) series.add_column(name, unit);
+  if (!phase) return;
+  series.add_column("heat_only", "1");
+  series.add_column("solid_fraction", "1");
+  series.add_column("void_volume", dimension == 2 ? "m^2" : "m^3");
 }
 
 io::SolverState solver_state(const FlowSolver& solver) {
   io::SolverState st;
   save_state(solver.particles(), st);
-  st.reals["time"] = {solver.time()};
-  st.integers["step"] = {solver.step()};
+  const SolverHistory& h = solver.history();
+  st.reals["time"] = {h.time};
+  st.integers["step"] = {h.step};
+  st.reals["wall_heat"] = {h.wall_heat};
+  st.integers["regime"] = {h.heat_only ? 1 : 0, h.calm_steps};
   st.text["layout"] = "memory order of the solver (particle order for bit-exact resume)";
   // The build of the pair loop that made this state: a resume with another differs in the last bits.
   st.text["pair_loop_build"] = to_string(solver.settings().terms.build);
@@ -92,6 +99,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   io::Series series;
   std::int64_t step = 0;
   double time = 0.0;
+  SolverHistory history;
   // Every --snapshot-interval and --snapshot-every, the first and the last state; a resumed
   // run removes the first part's last snapshot if that was off the schedule.
   cli::SnapshotSchedule schedule(o.snapshot_interval, o.snapshot_every);
@@ -125,8 +133,14 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
                              "differs from an uninterrupted run in the last bits\n",
                      header.tool.c_str(), o.resume.string().c_str(), it->second.c_str(), to_string(build).c_str());
     }
-    time = take(st.reals, "time", 1, o.resume)[0];
-    step = take(st.integers, "step", 1, o.resume)[0];
+    time = history.time = take(st.reals, "time", 1, o.resume)[0];
+    history.wall_heat = take(st.reals, "wall_heat", 1, o.resume)[0];
+    step = history.step = take(st.integers, "step", 1, o.resume)[0];
+    const auto regime = take(st.integers, "regime", 2, o.resume);
+    if ((regime[0] != 0 && regime[0] != 1) || regime[1] < 0)
+      throw InputError(o.resume.string() + ": /state/sph/integers/regime holds no regime a run has");
+    history.heat_only = regime[0] == 1;
+    history.calm_steps = regime[1];
     schedule.restore(st, step, o.resume.string() + ": /state/sph");
     // The state is written with each snapshot: it is the last one's.
     if (const auto last = r.steps(); last.empty() || last.back().step != step || !(last.back().time == time))
@@ -152,8 +166,8 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   } else {
     writer = std::make_unique<io::CheckpointWriter>(o.output, header);
   }
-  const bool heat = setup.settings.heat.on();
-  if (series.names.empty()) add_run_columns(series, dimension, heat);
+  const bool heat = setup.settings.heat.on(), phase = setup.settings.phase.on;
+  if (series.names.empty()) add_run_columns(series, dimension, heat, phase);
 
   const PairLoopBuild settings_build = setup.settings.terms.build;
   // The particles of --input set the domain's cells and the initial state: what they cannot
@@ -161,7 +175,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   const std::string particles_from = o.input.empty() ? std::string() : o.input.string() + ": ";
   auto solver_of = [&]() {
     try {
-      return FlowSolver(std::move(setup.settings), std::move(setup.particles), step, time);
+      return FlowSolver(std::move(setup.settings), std::move(setup.particles), history);
     } catch (const InputError& e) {
       throw InputError(particles_from + e.what());
     }
@@ -175,7 +189,8 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     snap.step = solver.step();
     snap.time = solver.time();
     snap.dt = dt;
-    snap.particles.emplace(species, snapshot_particles(solver.particles(), solver.settings().terms.h, solver.settings().eos));
+    snap.particles.emplace(species, snapshot_particles(solver.particles(), solver.settings().terms.h,
+                                                       solver.settings().eos, &solver.settings().phase));
     writer->write_snapshot(snap);
     io::SolverState state = solver_state(solver);
     schedule.save(state);
@@ -191,7 +206,9 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
                                s.min_density, s.max_density};
     if (heat) {
       const HeatSummary t = solver.heat_summary();
-      row.insert(row.end(), {t.min_temperature, t.max_temperature, t.total_enthalpy, t.liquid_fraction, t.mushy_volume});
+      row.insert(row.end(), {t.min_temperature, t.max_temperature, t.total_enthalpy, t.liquid_fraction, t.mushy_volume,
+                             t.wall_heat});
+      if (phase) row.insert(row.end(), {r.heat_only ? 1.0 : 0.0, t.solid_fraction, t.void_volume});
     }
     series.add_row(row);
   };
@@ -219,7 +236,9 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     if (const auto reason = cli::interruption())
       stop(*reason, *reason + " at step " + std::to_string(solver.step()) + ", t = " + format_g(solver.time()) + " s",
            true);
-    if (const auto bad = solver.advance(report)) stop(bad->criterion, bad->message, false);
+    const double next_snapshot = o.snapshot_interval > 0.0 ? schedule.next_time() : o.end_time;
+    if (const auto bad = solver.advance(report, std::min(o.end_time, next_snapshot)))
+      stop(bad->criterion, bad->message, false);
     ++sum.steps;
     sum.pairs += report.pairs;
     sum.force_evaluations += report.force_evaluations;

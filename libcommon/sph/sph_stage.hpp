@@ -46,7 +46,7 @@ struct SphOptions {
   double viscosity = 0.0;      // m^2/s, Morris laminar viscosity (0: off)
   std::string density_diffusion = "none";
   double delta = 0.1;
-  std::string integrator = "verlet";
+  std::string integrator = "auto";  // verlet, or symplectic with solidification
   int verlet_correction_every = 40;
   double cfl = 0.2;
   int reorder_every = 20;
@@ -60,6 +60,17 @@ struct SphOptions {
   std::string wall_thermal = "conducting";
   double thermal_dt_factor = 0.1;
   bool flow = true;  // false: heat alone, the particles held where they are
+  // Solidification (heat and flow on): phase_change.hpp.
+  bool solidification = true;
+  double liquid_viscosity = 0.0;      // m^2/s (0: the material's mu / rho)
+  double solid_viscosity = 0.0;       // m^2/s (0: h c0 / (8 CFL))
+  double rigid_solid_fraction = 1.0;  // 1
+  bool shrinkage = true;
+  double cavitation_pressure = -101325.0;  // Pa, gauge
+  // Heat-only stepping at rest (RestSettings; off at speed 0).
+  double rest_speed = 0.0;            // m/s
+  int rest_steps = 50;
+  double rest_density_change = 1e-4;  // 1
   // Run control.
   double end_time = 1.0;              // s
   std::int64_t max_steps = 0;         // stop at this absolute step number (0: no limit)

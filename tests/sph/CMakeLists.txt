@@ -13,6 +13,7 @@ add_executable(test_sph
   test_neighbours.cpp
   test_particle_fields.cpp
   test_sph_heat.cpp
+  test_solidification.cpp
   test_standing_wave.cpp
 )
 target_include_directories(test_sph PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)

@@ -20,7 +20,8 @@ using namespace solidus::sph;
 namespace {
 
 // Every field of particle i gets a value that identifies field and particle: field f of
-// particle i holds 1000 f + i (kind cycles through the three kinds, which fixes its own).
+// particle i holds 1000 f + i (kind cycles through the three kinds and rigid through 0 and 1,
+// which fix their own; the fractions hold 0.001 f + 0.01 i, within [0, 1)).
 ParticleArrays distinct_particles(std::size_t n) {
   ParticleArrays p;
   p.resize(n);
@@ -31,6 +32,10 @@ ParticleArrays distinct_particles(std::size_t n) {
     for (std::size_t i = 0; i < n; ++i) {
       if constexpr (std::is_same_v<T, Kind>)
         a[i] = Kind(i % 3);
+      else if (&a == static_cast<void*>(&p.rigid))
+        a[i] = T(i % 2);
+      else if (&a == static_cast<void*>(&p.solid_fraction) || &a == static_cast<void*>(&p.void_fraction))
+        a[i] = T(0.001 * f + 0.01 * double(i));  // fractions: within [0, 1)
       else
         a[i] = T(1000 * f + int(i));
     }

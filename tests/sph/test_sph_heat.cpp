@@ -32,8 +32,8 @@ std::filesystem::path write_material(const std::filesystem::path& file, double k
   std::ofstream(file) << "name = test liquid\n"
                          "solidus [degC] = 1350\nliquidus [degC] = 1400\nlatent_heat [J/kg] = 250000\n"
                          "cp_solid [J/(kg*K)] = 700\ncp_liquid [J/(kg*K)] = 700\n"
-                         "T [degC], k [W/(m*K)], cp [J/(kg*K)], rho [kg/m^3]\n"
-                      << "1500, " << k_low << ", 700, 7000\n1600, " << k_high << ", 700, 7000\n";
+                         "T [degC], k [W/(m*K)], cp [J/(kg*K)], rho [kg/m^3], mu [Pa*s]\n"
+                      << "1500, " << k_low << ", 700, 7000, 5e-3\n1600, " << k_high << ", 700, 7000, 5e-3\n";
   return file;
 }
 
@@ -199,8 +199,8 @@ std::string hot_tank(const std::filesystem::path& material, const std::filesyste
 TEST(SphHeat, ResumeAndThreadCountAreBitwiseWithHeat) {
   solidus::test::TempDir dir;
   const auto material = write_material(dir / "liquid.csv", 200.0, 400.0);
-  for (const std::string scheme : {"", "--integrator symplectic --enthalpy-model seed"}) {
-    SCOPED_TRACE(scheme.empty() ? "verlet, tabulated H(T)" : scheme);
+  for (const std::string scheme : {"--integrator verlet", "--integrator symplectic --enthalpy-model seed"}) {
+    SCOPED_TRACE(scheme);
     auto run = [&](const std::string& name, const std::string& extra) {
       std::string out;
       EXPECT_EQ(solidus::test::run_command(hot_tank(material, dir / name, scheme + " " + extra), &out), 0) << out;
