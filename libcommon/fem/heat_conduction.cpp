@@ -78,12 +78,18 @@ StepReport HeatConduction::step(const std::vector<double>& t_old, std::vector<do
     Eigen::VectorXd rhs = -r;
     jacobian_.constrain(fixed_nodes_, zeros, rhs);
     const Eigen::VectorXd dx = cholesky_.solve(jacobian_.matrix(), rhs, settings_.linear_tolerance, "heat conduction");
+    // The Newton step is taken in the enthalpy: e_i += C_i dx_i with C_i the tangent capacity the
+    // Jacobian used, then T_i = T(e_i). Where T + dx stays on the tangent's interval of the
+    // piecewise-linear e(T) this is T += dx; where it crosses a kink it lands where the heat
+    // says, instead of jumping across the latent heat (the T step overshoots the mushy range and
+    // cycles around it).
     double update = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
       if (is_fixed_[i]) continue;
       if (!std::isfinite(dx[i])) throw RunError("heat conduction: the temperature update is not finite");
-      t[i] += dx[i];
-      update = std::max(update, std::abs(dx[i]));
+      const double t_next = enthalpy_.temperature(enthalpy_.value(t[i]) + enthalpy_.capacity(t[i]) * dx[i]);
+      update = std::max({update, std::abs(dx[i]), std::abs(t_next - t[i])});
+      t[i] = t_next;
     }
     rep.iterations = it;
     rep.last_update_K = update;

@@ -11,8 +11,13 @@
 // discrete energy balance (enthalpy change = source - losses) holds to the nonlinear
 // tolerance. Each step is solved by Newton's method with the tangent heat capacity de/dT at the
 // iterate (for a node whose e(T) is convex or concave across the solidus or liquidus kink the
-// tangent iteration is monotone, where the secant "chord" slope can oscillate); the
-// conductivity is lagged within the iteration (Picard), the boundary terms linearised
+// tangent iteration is monotone, where the secant "chord" slope can oscillate), the update
+// taken in the enthalpy: e_i += (de/dT)_i dT_i, then T_i = T(e_i). Off the kinks that is the
+// temperature step; across one it stops the iterate where its heat puts it (a node quenched
+// through a narrow mushy range lands inside it instead of jumping over the latent heat and
+// cycling around it: on a Stefan quench with a 1 K range the temperature step needed steps of
+// 8e-5 s, below the default dt_min of 1e-3 s, and 18 iterations a step).
+// The conductivity is lagged within the iteration (Picard), the boundary terms linearised
 // exactly. Linear solves: see sparse_cholesky.hpp (factorisation reused while it still
 // preconditions well).
 #include <limits>
