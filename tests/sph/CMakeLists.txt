@@ -13,6 +13,7 @@ add_executable(test_sph
   test_neighbours.cpp
   test_particle_fields.cpp
   test_sph_heat.cpp
+  test_sph_stefan.cpp
   test_standing_wave.cpp
 )
 target_include_directories(test_sph PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
@@ -20,7 +21,8 @@ target_link_libraries(test_sph PRIVATE solidus_sph GTest::gtest_main)
 # SOLIDUS_FIGURES_DIR: the committed figures' numbers, of which the dam-break test reads the
 # interFoam front (pipelines/solidus_studies/dam_break_openfoam.py writes it).
 target_compile_definitions(test_sph PRIVATE SOLIDUS_SPH_EXE="$<TARGET_FILE:solidus-sph>"
-                           SOLIDUS_FIGURES_DIR="${PROJECT_SOURCE_DIR}/docs/figures")
+                           SOLIDUS_FIGURES_DIR="${PROJECT_SOURCE_DIR}/docs/figures"
+                           SOLIDUS_STEFAN_FILE="${PROJECT_SOURCE_DIR}/cases/materials/stefan-steel.csv")
 add_dependencies(test_sph solidus-sph)
 # Passive OpenMP waiting: on a machine shared by several builds, spinning threads at the
 # step loop's barriers cost 10x (measured); results do not depend on it.
