@@ -7,12 +7,14 @@
 #   make -f pipelines/charts.mk dam-break-pysph  # the 2D dam break by solidus-sph and PySPH, same particles
 #   make -f pipelines/charts.mk dam-break-sensitivity  # a/40 with alpha, c0, h, kernel, integrator, diffusion varied
 #   make -f pipelines/charts.mk dam-break-openfoam  # the 2D dam break by interFoam (volume of fluid), 3 grids, 2 wall conditions
+#   make -f pipelines/charts.mk stefan     # two-phase Stefan by solidus-sph and solidus-heat: front error against wall time
 #
 # The dam-break sweep runs five resolutions (a/20 ... a/120: about 3 min in all on one core of a
 # quiet 2-core machine), the 3D one two (about 7 min on both cores, 1.7 GB of snapshots), the PySPH cross-check
 # two (a/40 and a/80, about 5 min on both cores, python3-pysph), the sensitivity study 18 runs at a/40 (under 2 min on both cores),
 # the interFoam cross-check six runs (openfoam; a/20 and a/40 about 15 min on one core, the two a/80 runs an hour or more
-# each: OPENFOAM_CELLS="20 40" skips them); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
+# each: OPENFOAM_CELLS="20 40" skips them); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk);
+# the Stefan sweep runs 15 FE and 7 SPH cases (about 6 min on one core, most of it the SPH run at dp = 0.0625 mm).
 include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 
 FIG  := $(TOP)/docs/figures
@@ -30,8 +32,8 @@ DAM_READERS := $(addprefix $(STUDIES)/,__init__.py checkpoint_input.py study_opt
                  dam_break_experiments.py dam_break_front.py dam_break_column_height.py)
 DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
-.PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
-all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
+.PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating stefan
+all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating stefan
 
 dam-break: $(FIG)/dam_break_front.png
 $(FIG)/dam_break_front.png: $(STUDIES)/dam_break_resolution.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini
@@ -71,6 +73,12 @@ dam-break-openfoam: $(FIG)/dam_break_openfoam.png
 $(FIG)/dam_break_openfoam.png: $(STUDIES)/dam_break_openfoam.py $(STUDIES)/interfoam.py $(DAM_READERS) \
                                $(FIG)/dam_break_front.png
 	$(STUDY).dam_break_openfoam --out $(RUNS)/openfoam --figures $(FIG) --cells $(OPENFOAM_CELLS)
+
+stefan: $(FIG)/stefan-accuracy.png
+$(FIG)/stefan-accuracy.png: $(addprefix $(STUDIES)/,__init__.py stefan_accuracy.py checkpoint_input.py) \
+                            $(TOP)/cases/materials/stefan-steel.csv \
+                            $(addprefix $(BIN)/,solidus-sph/solidus-sph solidus-heat/solidus-heat solidus-mesh/solidus-mesh)
+	$(STUDY).stefan_accuracy --out $(RUNS)/stefan --figures $(FIG) --bin $(BIN)
 
 heating: $(FIG)/heating_gleeble_c45.png
 $(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 \
