@@ -10,6 +10,16 @@ MAKEFLAGS += --no-builtin-rules --no-builtin-variables
 
 TOP := $(abspath $(dir $(lastword $(MAKEFILE_LIST)))/..)
 BIN := $(TOP)/build/tools
+# Debian's Python, with python3-h5py, python3-numpy and python3-matplotlib (the comment on a
+# line of its own: on the assignment's line its leading spaces would end up in $(PY)). The
+# studies are modules of one package: $(STUDY).<module> runs one.
+PY      := /usr/bin/python3
+STUDIES := $(TOP)/pipelines/solidus_studies
+STUDY   := PYTHONPATH=$(TOP)/pipelines $(PY) -m solidus_studies
+# What every study imports: its package and the checkpoint reader and atomic writer.
+STUDY_BASE := $(addprefix $(STUDIES)/,__init__.py checkpoint_input.py)
+# timed.sh WALL COMMAND: COMMAND's wall time [s] into WALL when it succeeds (the sweeps' cost).
+TIMED := $(TOP)/pipelines/timed.sh
 # libgomp spins idle threads by default, which starves a shared 2-core machine (docs/performance.md, "Threads on a shared machine").
 export OMP_WAIT_POLICY ?= passive
 
@@ -31,3 +41,7 @@ $(2) || { status=$$?; after=$$(stat -c %i $(1) 2>/dev/null || true); \
     echo "make: kept the stopped checkpoint as $(1).stopped (the target resume-$(notdir $(basename $(1))) continues it)" >&2; \
   fi; exit $$status; }
 endef
+
+# $(call merge-csv,OUTPUT,FILES): the rows of the CSV files FILES under the first one's header,
+# written to a temporary file renamed onto OUTPUT (a sweep's table from its points' rows).
+merge-csv = awk 'FNR == 1 && NR != 1 { next } { print }' $(2) > $(1).tmp && mv -f $(1).tmp $(1)

@@ -1,0 +1,26 @@
+# The seed's free fall of a box (cases/free-fall, the flow only): one SPH stage, its summary of
+# spread, run-off and densities (solidus_studies.free_fall_summary), its sweeps.
+#
+#   make -f pipelines/free-fall.mk                # the case (about 2.5 min on 2 cores), then its summary
+#   make -f pipelines/free-fall.mk resume-sph     # continue a stage that stopped
+#   make -f pipelines/free-fall.mk restart-from-sph
+#   make -j2 -f pipelines/free-fall.mk sweep-resolution DPS="0.01 0.0075"
+#
+# The heat part of the scene (the halves at 1580 / 1520 degC on a substrate at 20 degC) joins
+# with the heat issue's free fall.
+THIS_MAKEFILE := $(abspath $(lastword $(MAKEFILE_LIST)))
+include $(dir $(THIS_MAKEFILE))conventions.mk
+
+INI ?= $(TOP)/cases/free-fall/free-fall.ini
+OUT ?= $(TOP)/runs/free-fall
+DPS ?= 0.01 0.0075
+SPH_ARGS ?= --threads 2
+
+include $(dir $(THIS_MAKEFILE))sph-scene.mk
+
+.PHONY: spread
+all: spread
+spread: $(OUT)/spread.txt
+	@cat $<
+$(OUT)/spread.txt: $(OUT)/sph.h5 $(STUDY_BASE) $(STUDIES)/free_fall_summary.py
+	$(STUDY).free_fall_summary $< > $@.tmp && mv $@.tmp $@
