@@ -31,9 +31,10 @@ def _text(value):
 
 
 def open_checkpoint(path, stage):
-    """The open h5py.File of the solidus-`stage` checkpoint at `path` (read only)."""
+    """The open h5py.File of the solidus-`stage` checkpoint at `path` (read only); stage None:
+    a checkpoint of any stage."""
     import h5py
-    expected = f"a solidus-{stage} checkpoint"
+    expected = f"a solidus-{stage} checkpoint" if stage else "a Solidus checkpoint"
     if not os.path.isfile(path):
         fail(f"{path}: no such file (expected {expected})")
     try:
@@ -44,7 +45,7 @@ def open_checkpoint(path, stage):
     if schema != "solidus-checkpoint" or got is None:
         f.close()
         fail(f"{path}: not a Solidus checkpoint (expected {expected})")
-    if got != stage:
+    if stage is not None and got != stage:
         f.close()
         fail(f"{path}: a solidus-{got} checkpoint (expected {expected})")
     if "data" not in f or len(f["data"]) == 0:

@@ -57,3 +57,20 @@ def parse_bands(texts, option, unit):
     except ValueError:
         fail(f"{option} {' '.join(texts)}: expected FROM:TO pairs in {unit}, FROM < TO")
     return pairs
+
+
+def point_and_chart(description, add_point, add_chart, point, chart):
+    """The command line of a sweep's study: `point` (one run's row, its options added by
+    add_point(parser)) or `chart` (the chart from the rows, add_chart(parser)); runs the one asked for."""
+    ap = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    p = sub.add_parser("point", help="one run's result as a one-row CSV")
+    p.add_argument("checkpoint")
+    p.add_argument("--row", required=True, help="the CSV row to write")
+    add_point(p)
+    c = sub.add_parser("chart", help="the chart and its CSV from the rows")
+    c.add_argument("rows", nargs="+", help="CSV files of rows (a sweep's table)")
+    c.add_argument("--figures", required=True, help="folder for the chart and its CSV (created if missing)")
+    add_chart(c)
+    args = ap.parse_args()
+    point(args) if args.command == "point" else chart(args)
