@@ -7,31 +7,44 @@
 #   make -f pipelines/charts.mk dam-break-pysph  # the 2D dam break by solidus-sph and PySPH, same particles
 #   make -f pipelines/charts.mk dam-break-sensitivity  # a/40 with alpha, c0, h, kernel, integrator, diffusion varied
 #   make -f pipelines/charts.mk dam-break-openfoam  # the 2D dam break by interFoam (volume of fluid), 3 grids, 2 wall conditions
+#   make -j2 -f pipelines/charts.mk contact-conduction  # accuracy against cost, SPH and FEM, two C45 blocks in contact
+#   make -j2 -f pipelines/charts.mk stability-map  # the SPH flow's stability map (2D hydrostatic tank, CFL x h/dp x dp)
+#   make -j2 -f pipelines/charts.mk SMALL=1 charts-smoke  # both of them reduced (a few points, a short tank run), in
+#                                                  # runs/small/figures, not docs/figures (the test Pipeline.ChartsSmoke)
 #
 # The dam-break sweep runs five resolutions (a/20 ... a/120: about 3 min in all on one core of a
 # quiet 2-core machine), the 3D one two (about 7 min on both cores, 1.7 GB of snapshots), the PySPH cross-check
 # two (a/40 and a/80, about 5 min on both cores, python3-pysph), the sensitivity study 18 runs at a/40 (under 2 min on both cores),
 # the interFoam cross-check six runs (openfoam; a/20 and a/40 about 15 min on one core, the two a/80 runs an hour or more
 # each: OPENFOAM_CELLS="20 40" skips them); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
+# The contact-conduction chart runs 16 SPH and 16 FEM points (pipelines/contact-conduction.mk), the stability map 36
+# tank runs (pipelines/hydrostatic-tank.mk), each point a file made by that pipeline, so -j2 runs two at a time and an
+# interrupted sweep continues.
 include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 
-FIG  := $(TOP)/docs/figures
+# SMALL=1: the reduced sweeps of charts-smoke, in their own runs and figures folders (a smaller
+# sweep's table must not stand for the full one, nor its charts replace the docs' figures).
+ifdef SMALL
+RUNS ?= $(TOP)/runs/small
+FIG  ?= $(RUNS)/figures
+CONTACT_SWEEP := SPH_DPS="0.001 0.0005" SPH_CS="0.1 0.4" FEM_SIZES="0.001 0.0005" FEM_DTS="0.2 0.05"
+TANK_SWEEP := STAB_DP=0.02 STAB_HS="1.3 2.0" STAB_DPS="0.02" STAB_CFLS="0.2 3" STAB_END=0.3
+else
 RUNS ?= $(TOP)/runs
-# Debian's, with python3-h5py and python3-matplotlib (the comment on a line of its own: on the
-# assignment's line its leading spaces would end up in $(PY)).
-PY   := /usr/bin/python3
+FIG  ?= $(TOP)/docs/figures
+endif
 DAM  := $(TOP)/cases/dam-break
-# The studies are modules of one package: $(STUDY).<module> runs one.
-STUDIES := $(TOP)/pipelines/solidus_studies
-STUDY := PYTHONPATH=$(TOP)/pipelines $(PY) -m solidus_studies
 # What every dam-break study imports: the reference data, the front's and the column height's
 # measures, the shared options, and the checkpoint reader and atomic writer of every study.
 DAM_READERS := $(addprefix $(STUDIES)/,__init__.py checkpoint_input.py study_options.py \
                  dam_break_experiments.py dam_break_front.py dam_break_column_height.py)
 DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
-.PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
-all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating
+.PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
+        contact-conduction stability-map charts-smoke
+all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
+     contact-conduction stability-map
+charts-smoke: contact-conduction stability-map
 
 dam-break: $(FIG)/dam_break_front.png
 $(FIG)/dam_break_front.png: $(STUDIES)/dam_break_resolution.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini
@@ -84,6 +97,23 @@ $(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 \
 # line shows only when the chart is out of date already.)
 $(RUNS)/gleeble-c45/heat.h5: FORCE
 	$(MAKE) -f $(TOP)/pipelines/gleeble-c45.mk OUT=$(RUNS)/gleeble-c45 heat
+
+# The sweeps' tables: as for heat.h5 above, the pipeline that makes the points decides what is
+# out of date (FORCE), and passes its jobs on to make's job server (-j2).
+contact-conduction: $(FIG)/contact_conduction_accuracy.png
+$(FIG)/contact_conduction_accuracy.png: $(RUNS)/contact-conduction/sweep/table.csv $(STUDY_BASE) \
+                                        $(addprefix $(TOP)/cases/contact-conduction/,sph.ini mesh.ini heat.ini) \
+                                        $(addprefix $(STUDIES)/,contact_conduction.py material_table.py)
+	$(STUDY).contact_conduction chart $< --case $(TOP)/cases/contact-conduction --figures $(FIG)
+$(RUNS)/contact-conduction/sweep/table.csv: FORCE
+	$(MAKE) -f $(TOP)/pipelines/contact-conduction.mk OUT=$(RUNS)/contact-conduction $(CONTACT_SWEEP) sweep
+
+stability-map: $(FIG)/sph_stability_map.png
+$(FIG)/sph_stability_map.png: $(RUNS)/hydrostatic-tank-2d/stability/table.csv $(STUDY_BASE) \
+                              $(addprefix $(STUDIES)/,tank_stability.py contact_conduction.py)
+	$(STUDY).tank_stability chart $< --figures $(FIG)
+$(RUNS)/hydrostatic-tank-2d/stability/table.csv: FORCE
+	$(MAKE) -f $(TOP)/pipelines/hydrostatic-tank.mk OUT=$(RUNS)/hydrostatic-tank-2d $(TANK_SWEEP) stability
 
 .PHONY: FORCE
 FORCE:
