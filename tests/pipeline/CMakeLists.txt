@@ -31,3 +31,16 @@ set_tests_properties(Pipeline.MakeRestartFromHeat PROPERTIES LABELS pipeline TIM
 add_test(NAME Pipeline.StudiesImportByName
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_studies_import.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(Pipeline.StudiesImportByName PROPERTIES LABELS pipeline)
+# pipeline_script_test(NAME SCRIPT): a test of this folder's SCRIPT given the repository and the
+# built tools' folder (pipeline_test_lib.sh), label pipeline, at most 5 minutes.
+function(pipeline_script_test name script)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tools)
+  set_tests_properties(${name} PROPERTIES LABELS pipeline TIMEOUT 300)
+endfunction()
+# A tiny pipeline (pipelines/contact-conduction.mk) end to end, then one stage's parameters
+# changed at a time: only that stage and the later ones re-run (modification times, make's
+# output); an interrupted sweep makes only its missing point.
+pipeline_script_test(Pipeline.MakeRerunsOnlyTheChangedStageAndLater test_make_later_stages.sh)
+# The reduced charts (charts.mk SMALL=1 charts-smoke, -j2): the accuracy-against-cost chart and
+# the SPH stability map with their CSVs, the guard-stopped points named by their criterion.
+pipeline_script_test(Pipeline.ChartsSmoke test_charts_smoke.sh)

@@ -9,16 +9,9 @@
 #   3. pipelines/charts.mk's heating chart hands the decision to this pipeline: `make -n heating`
 #      lists no heat stage while heat.h5 is up to date, and the heat stage once mesh.h5 is newer
 #      (its rule for heat.h5 once had no prerequisites, so it never saw the change).
-set -euo pipefail
-top=$1
-bin=$2
-work=$(mktemp -d)
-trap '[ -n "${KEEP:-}" ] || rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/pipeline_test_lib.sh"
 out=$work/runs/gleeble-c45  # where charts.mk (RUNS) looks for it
 pipeline() { make --no-print-directory -f "$top/pipelines/gleeble-c45.mk" BIN="$bin" CASE="$work/case" OUT="$out" "$@"; }
-# Modification times to the nanosecond: an inode number may be reused by the rebuilt file.
-stamp() { stat -c %y "$1"; }
 
 mkdir -p "$work/case"
 cp "$top"/cases/gleeble-c45/*.ini "$work/case/"

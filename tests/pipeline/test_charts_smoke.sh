@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The reduced charts (make -f pipelines/charts.mk SMALL=1 charts-smoke, with -j2) in a scratch
+# RUNS: the accuracy-against-cost chart of the contact of two blocks (2 x 2 SPH and 2 x 2 FEM
+# points) and the SPH stability map (the 2D tank at dp 0.02 m for 0.3 s, CFL 0.2 and 3 at
+# h/dp 1.3 and 2). Checks:
+#   1. each chart's PNG and the CSV of its numbers are written, with one row per point;
+#   2. the contact chart's errors are finite and below the 60 K jump for the stable settings
+#      (SPH thermal-dt-factor 0.1, every FEM point), and the case file's setting is marked;
+#   3. the map's CFL 3 runs were stopped by the guard, their criterion named in the CSV and in
+#      the checkpoint's status (solidus-info), and its CFL 0.2 runs ran to their end;
+#   4. a second make runs nothing.
+source "$(dirname "$0")/pipeline_test_lib.sh"
+charts() { make --no-print-directory -j2 -f "$top/pipelines/charts.mk" SMALL=1 BIN="$bin" RUNS="$work" "$@"; }
+charts charts-smoke > "$work/1.log" 2>&1 || { cat "$work/1.log"; fail "make charts-smoke failed"; }
+fig=$work/figures
+for f in contact_conduction_accuracy sph_stability_map; do
+  [ -s "$fig/$f.png" ] || fail "no $f.png"
+  [ -s "$fig/$f.csv" ] || fail "no $f.csv"
+done
+/usr/bin/python3 - "$fig" <<'PY' || fail "the charts' numbers are not as expected"
+import csv, math, sys
+fig = sys.argv[1]
+rows = list(csv.DictReader(open(f"{fig}/contact_conduction_accuracy.csv")))
+assert len(rows) == 8, f"{len(rows)} contact rows, expected 8"
+assert {r["method"] for r in rows} == {"SPH", "FEM"}
+for r in rows:
+    e = float(r["error_K"])
+    if r["method"] == "FEM" or float(r["time_step_setting"]) == 0.1:
+        assert math.isfinite(e) and 0 < e < 60, f"error {e} K of {r}"
+assert sum(int(r["default"]) for r in rows) >= 1, "the case file's setting is not among the points"
+rows = list(csv.DictReader(open(f"{fig}/sph_stability_map.csv")))
+assert len(rows) == 4, f"{len(rows)} stability rows, expected 4"
+for r in rows:
+    if float(r["cfl"]) == 3:
+        assert r["verdict"] == "guard" and r["criterion"], r
+    else:
+        assert r["verdict"] in ("stable", "inaccurate") and math.isfinite(float(r["pressure_error"])), r
+PY
+status=$("$bin/solidus-info/solidus-info" "$work/hydrostatic-tank-2d/stability/dp0.02-h1.3-cfl3.h5" | sed -n 's/^  status: *//p')
+case $status in
+  "stopped: "*" at step "*) ;;
+  *) fail "the guard-stopped run's status is '$status'" ;;
+esac
+grep -q "$(echo "$status" | sed 's/^stopped: //; s/ at step.*//')" "$fig/sph_stability_map.csv" || fail "the CSV does not name the criterion '$status'"
+charts charts-smoke > "$work/2.log" 2>&1 || { cat "$work/2.log"; fail "the second make failed"; }
+! grep -q "solidus-sph --\|solidus-heat --\|solidus_studies" "$work/2.log" || { cat "$work/2.log"; fail "the second make ran something"; }
+echo "pass"
