@@ -100,8 +100,9 @@ $(OUT)/sweep/sph-%.h5: $(CASE)/sph.ini $(MATERIAL) $(SPH) | $(OUT)/sweep
 	$(TIMED) $@.wall $(SPH) --quiet --config $(CASE)/sph.ini --material $(MATERIAL) --threads 1 \
 	  --dp $(call setting,dp,$*) --thermal-dt-factor $(call setting,C,$*) --output $@
 
-$(OUT)/sweep/table.csv: $(foreach p,$(SPH_POINTS) $(FEM_POINTS),$(OUT)/sweep/$(p).row.csv)
-	$(call merge-csv,$@,$^)
+$(eval $(call point-list,$(OUT)/sweep/points.txt,$(SPH_POINTS) $(FEM_POINTS)))
+$(OUT)/sweep/table.csv: $(foreach p,$(SPH_POINTS) $(FEM_POINTS),$(OUT)/sweep/$(p).row.csv) $(OUT)/sweep/points.txt
+	$(call merge-csv,$@,$(filter %.row.csv,$^))
 sweep: $(OUT)/sweep/table.csv
 
 clean:

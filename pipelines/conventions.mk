@@ -45,3 +45,15 @@ endef
 # $(call merge-csv,OUTPUT,FILES): the rows of the CSV files FILES under the first one's header,
 # written to a temporary file renamed onto OUTPUT (a sweep's table from its points' rows).
 merge-csv = awk 'FNR == 1 && NR != 1 { next } { print }' $(2) > $(1).tmp && mv -f $(1).tmp $(1)
+
+# $(eval $(call point-list,FILE,POINTS)): FILE holds a sweep's list of points and is rewritten
+# only when the list changes. Under .SECONDARY every file is an intermediate one, which make does
+# not remake while what was made from it is newer than its other prerequisites: a sweep's table
+# made before points were added would stay up to date without them. With FILE among the
+# table's prerequisites, a changed list remakes the table and so the new points.
+define point-list
+$(1): FORCE
+	@mkdir -p $$(dir $$@); echo '$(strip $(2))' | cmp -s - $$@ || echo '$(strip $(2))' > $$@
+endef
+.PHONY: FORCE
+FORCE:

@@ -37,7 +37,7 @@ STAB_DP   ?= 0.01
 STAB_HS   ?= 1.0 1.3 1.6 2.0
 STAB_H    ?= 1.3
 STAB_DPS  ?= 0.02 0.01 0.0067
-STAB_CFLS ?= 0.1 0.2 0.4 0.8 1.6 3.2
+STAB_CFLS ?= 0.1 0.2 0.3 0.4 0.8 1.6 3.2
 STAB_END  ?= 1.5
 STAB_POINTS := $(sort $(foreach c,$(STAB_CFLS),$(foreach h,$(STAB_HS),dp$(STAB_DP)-h$(h)-cfl$(c)) \
                                                $(foreach d,$(STAB_DPS),dp$(d)-h$(STAB_H)-cfl$(c))))
@@ -54,8 +54,9 @@ $(OUT)/stability/%.h5: $(INI) $(SPH) $(INFO) | $(OUT)/stability
 	       echo "($@: stopped by the blow-up guard, a point of the map)"; }
 $(OUT)/stability/%.row.csv: $(OUT)/stability/%.h5 $(TANK_STUDY)
 	$(STUDY).tank_stability point $< --bound $(PRESSURE_BOUND) --row $@
-$(OUT)/stability/table.csv: $(foreach p,$(STAB_POINTS),$(OUT)/stability/$(p).row.csv)
-	$(call merge-csv,$@,$^)
+$(eval $(call point-list,$(OUT)/stability/points.txt,$(STAB_POINTS)))
+$(OUT)/stability/table.csv: $(foreach p,$(STAB_POINTS),$(OUT)/stability/$(p).row.csv) $(OUT)/stability/points.txt
+	$(call merge-csv,$@,$(filter %.row.csv,$^))
 
 stability: $(OUT)/stability/table.csv
 	@column -s, -t < $<

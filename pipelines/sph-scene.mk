@@ -52,9 +52,11 @@ $(OUT)/sweep/dp-%.h5: $(INI) $(SPH) | $(OUT)/sweep
 $(OUT)/sweep/cfl-%.h5: $(INI) $(SPH) | $(OUT)/sweep
 	$(SPH) --config $(INI) $(SPH_ARGS) $(SWEEP_ARGS) --cfl $* --output $@
 
-$(OUT)/sweep/resolution.txt: $(foreach v,$(DPS),$(OUT)/sweep/dp-$(v).h5) $(INFO)
+$(eval $(call point-list,$(OUT)/sweep/resolution.points,$(DPS)))
+$(eval $(call point-list,$(OUT)/sweep/cfl.points,$(CFLS)))
+$(OUT)/sweep/resolution.txt: $(foreach v,$(DPS),$(OUT)/sweep/dp-$(v).h5) $(OUT)/sweep/resolution.points $(INFO)
 	$(INFO) $(filter %.h5,$^) | grep -E '^[^ ]|status:|snapshots:' > $@.tmp && mv $@.tmp $@
-$(OUT)/sweep/cfl.txt: $(foreach v,$(CFLS),$(OUT)/sweep/cfl-$(v).h5) $(INFO)
+$(OUT)/sweep/cfl.txt: $(foreach v,$(CFLS),$(OUT)/sweep/cfl-$(v).h5) $(OUT)/sweep/cfl.points $(INFO)
 	$(INFO) $(filter %.h5,$^) | grep -E '^[^ ]|status:|snapshots:' > $@.tmp && mv $@.tmp $@
 
 sweep-resolution: $(OUT)/sweep/resolution.txt

@@ -29,6 +29,8 @@ from .material_table import read_material
 from .study_options import point_and_chart
 
 KELVIN = 273.15
+# The temperature range of each problem [K]: the SPH blocks' 1580 - 1520, the FEM's 1580 - 1550.
+JUMP = {"SPH": 60.0, "FEM": 30.0}
 
 
 def erfcx(b):
@@ -96,6 +98,12 @@ def _spread(reference, mat, rho_of, bounds):
     return base, worst
 
 
+def overshoot(temp, a, b):
+    """How far [K] any temperature lies outside [min(a, b), max(a, b)], where the exact solution
+    stays (the maximum principle): over 1 % of the jump marks a run that diverged."""
+    return float(max(0.0, np.max(temp) - max(a, b), min(a, b) - np.min(temp)))
+
+
 def evaluate_sph(f, path, mat):
     cfg = parse_config(_text(f.attrs["config"]))
     step = max(f["data"].keys(), key=int)
@@ -114,7 +122,8 @@ def evaluate_sph(f, path, mat):
                           (min(t1, t2), max(t1, t2)))
     return dict(method="SPH", resolution_m=dp, time_step_setting=float(cfg["thermal-dt-factor"]),
                 time_step_name="thermal-dt-factor", count=int(x.size), steps=int(step), time_s=t,
-                error_K=float(np.max(np.abs(temp[row] - ref))), reference_spread_K=spread)
+                error_K=float(np.max(np.abs(temp[row] - ref))), reference_spread_K=spread,
+                overshoot_K=overshoot(temp, t1, t2))
 
 
 def evaluate_heat(f, path, mat):
@@ -130,7 +139,8 @@ def evaluate_heat(f, path, mat):
                           lambda tc: mat.property("rho", tc), (min(t0, tf), max(t0, tf)))
     return dict(method="FEM", resolution_m=float(mesh_cfg["element-size"]), time_step_setting=float(cfg["dt"]),
                 time_step_name="dt [s]", count=int(x.size), steps=int(step), time_s=t,
-                error_K=float(np.max(np.abs(temp - ref))), reference_spread_K=spread)
+                error_K=float(np.max(np.abs(temp - ref))), reference_spread_K=spread,
+                overshoot_K=overshoot(temp, t0, tf))
 
 
 def point(args):
@@ -169,7 +179,7 @@ def read_csv_rows(paths):
 def read_rows(paths):
     rows = read_csv_rows(paths)
     for r in rows:
-        for k in ("resolution_m", "time_step_setting", "wall_s", "error_K", "reference_spread_K"):
+        for k in ("resolution_m", "time_step_setting", "wall_s", "error_K", "reference_spread_K", "overshoot_K"):
             r[k] = float(r[k])
         r["count"] = int(r["count"])
     return rows
@@ -203,17 +213,18 @@ def chart(args):
                         ini_value(os.path.join(case, "sph.ini"), "thermal-dt-factor")),
                 "FEM": (ini_value(os.path.join(case, "mesh.ini"), "element-size"),
                         ini_value(os.path.join(case, "heat.ini"), "dt"))}
-    front = pareto(rows)
+    for r in rows:
+        r["diverged"] = int(not math.isfinite(r["error_K"]) or r["overshoot_K"] > 0.01 * JUMP[r["method"]])
+    front = pareto([r for r in rows if not r["diverged"]])
     for r in rows:
         d = defaults[r["method"]]
         r["default"] = int(math.isclose(r["resolution_m"], d[0]) and math.isclose(r["time_step_setting"], d[1]))
         r["pareto"] = int(r in front)
-        r["diverged"] = int(not math.isfinite(r["error_K"]) or r["error_K"] > 60.0)
     rows.sort(key=lambda r: (r["method"], r["time_step_setting"], -r["resolution_m"]))
     os.makedirs(args.figures, exist_ok=True)
     base = os.path.join(args.figures, "contact_conduction_accuracy")
     keys = ["method", "resolution_m", "time_step_name", "time_step_setting", "count", "steps", "time_s",
-            "wall_s", "error_K", "reference_spread_K", "default", "pareto", "diverged", "status"]
+            "wall_s", "error_K", "reference_spread_K", "overshoot_K", "default", "pareto", "diverged", "status"]
     with csv_file(base + ".csv") as w:
         w.writerow(keys)
         for r in rows:
@@ -256,7 +267,7 @@ def chart(args):
     axes[0].set_ylabel("largest |T - T_exact| at t = 0.8 s [K]  (jump 60 K)")
     fig.legend(fontsize=7, loc="center right")
     fig.suptitle("Contact of two liquid C45 blocks at 1580/1520 °C: error against cost, SPH and FEM\n"
-                 "(red x: diverged; error capped at 60 K)", fontsize=10)
+                 "(red x: diverged, a temperature outside the initial range by > 1 % of it; error capped at 60 K)", fontsize=10)
     fig.tight_layout(rect=(0, 0, 0.8, 1))
     save_chart(fig, base + ".png", dpi=100)
 

@@ -11,7 +11,8 @@ flow: each run is stable, inaccurate or stopped by the blow-up guard
 
 The pressure: over the snapshots of the last third of the run, the fluid particles' mean
 pressure in the band |y - H/2| < dp, W/4 < x < 3W/4 (H, W: the fluid block's height and width)
-against the mean of rho_ref g (H - y) over the same particles (the check of
+against the mean of rho_ref g (S - y) over the same particles, S the free surface at the start
+(the highest fluid particle + dp/2) (the check of
 docs/verification/sph-hydrostatic-tank.md). A run is
 - "guard" when solidus-sph stopped it (exit 1, status "stopped: <criterion> at step N");
 - "inaccurate" when it ran to its end but that pressure is off by more than --bound;
@@ -36,6 +37,10 @@ def mid_depth_pressure_error(f, path, cfg):
     g = abs(float(cfg["gravity"].split()[1])) if cfg.get("gravity") else G_DEFAULT
     steps = sorted(f["data"].keys(), key=int)
     t_end = float(f["data"][steps[-1]].attrs["time"])
+    # The free surface: half a spacing above the highest fluid particle of the start (the block's
+    # top where the lattice fills it exactly, a little below where dp does not divide it).
+    first = f["data"][steps[0]]["particles"]["fluid"]
+    y1 = float(np.max(values(first, "position/y", "m", path)[values(first, "kind", None, path) == 0])) + 0.5 * dp
     p_sum, ref_sum, used = 0.0, 0.0, 0
     for s in steps:
         snap = f["data"][s]

@@ -9,7 +9,8 @@
 #   3. a changed mesh.ini re-runs the mesh and the heat stage, not the SPH run;
 #   4. a changed sph.ini re-runs the SPH run and the table only;
 #   5. a sweep that was interrupted (one point's run and row missing, as make leaves a point it
-#      interrupted, and no table yet) makes that point alone, the others are kept.
+#      interrupted, and no table yet) makes that point alone, the others are kept;
+#   6. a point added to the sweep's list is run alone and joins the table.
 source "$(dirname "$0")/pipeline_test_lib.sh"
 out=$work/out
 pipeline() { make --no-print-directory -f "$top/pipelines/contact-conduction.mk" BIN="$bin" CASE="$work/case" OUT="$out" "$@"; }
@@ -78,4 +79,12 @@ sweep -j2 sweep > "$work/5b.log" 2>&1 || { cat "$work/5b.log"; fail "$what: the 
 grep -q -- "--dt 0.1 --output $out/sweep/fem-e0.002-dt0.1.h5" "$work/5b.log" || fail "$what: the lost point was not run"
 [ "$(stamp "$out/sweep/sph-dp0.001-C0.1.h5")" = "$kept" ] || fail "$what: a finished point was run again"
 [ "$(grep -c '' "$out/sweep/table.csv")" = 5 ] || fail "$what: the table lost rows"
+
+# 6. A point added to a finished sweep is run and joins its table (under .SECONDARY make would
+#    otherwise count the table as up to date: conventions.mk, point-list).
+what="sweep with a point added"
+pipeline SPH_DPS="0.001" SPH_CS="0.1 0.2 0.05" FEM_SIZES="0.002" FEM_DTS="0.2 0.1" sweep > "$work/6.log" 2>&1 ||
+  { cat "$work/6.log"; fail "$what: the sweep failed"; }
+[ "$(grep -c 'solidus-heat\|solidus-sph\|solidus-mesh' "$work/6.log")" = 1 ] || { cat "$work/6.log"; fail "$what: not exactly one run"; }
+[ "$(grep -c '' "$out/sweep/table.csv")" = 6 ] || fail "$what: the table does not hold the new point"
 echo "pass"
