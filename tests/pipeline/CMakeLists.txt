@@ -44,3 +44,11 @@ pipeline_script_test(Pipeline.MakeRerunsOnlyTheChangedStageAndLater test_make_la
 # The reduced charts (charts.mk SMALL=1 charts-smoke, -j2): the accuracy-against-cost chart and
 # the SPH stability map with their CSVs, the guard-stopped points named by their criterion.
 pipeline_script_test(Pipeline.ChartsSmoke test_charts_smoke.sh)
+# The one-stage SPH pipelines (sph-scene.mk) keep an interrupted stage as sph.h5.stopped, and
+# resume-sph finishes it equal to an uninterrupted run.
+pipeline_script_test(Pipeline.MakeResumesAStoppedSphStage test_make_resume_sph.sh)
+# ParaView (pvbatch under xvfb-run) opens a heat, a seed and two SPH checkpoints through their
+# XDMF files and reads what the HDF5 files hold; skipped where ParaView is not installed
+# (pipelines/setup-debian.sh --paraview).
+pipeline_script_test(Pipeline.ParaViewOpensEveryCheckpoint test_paraview_opens_checkpoints.sh)
+set_tests_properties(Pipeline.ParaViewOpensEveryCheckpoint PROPERTIES SKIP_RETURN_CODE 77)

@@ -11,13 +11,7 @@
 #   3. resume-heat with nothing stopped: exit 2 and a message;
 #   4. a complete heat.h5 and a bad option (exit 2, nothing written): heat.h5 is left as it was,
 #      not taken for a stopped checkpoint.
-set -euo pipefail
-set -m  # background jobs get their own process group, as a shell's foreground job has
-top=$1
-bin=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/pipeline_test_lib.sh"
 status_of() { "$bin/solidus-info/solidus-info" "$1" | sed -n 's/^  status: *//p'; }
 pipeline() { make --no-print-directory -f "$top/pipelines/gleeble-c45.mk" BIN="$bin" "$@"; }
 
@@ -51,22 +45,7 @@ grep -q "kept the stopped checkpoint as $out/heat.h5.stopped" "$work/1.log" || f
 # 2. SIGTERM to the whole pipeline mid-run, then resume-heat, against an uninterrupted run.
 out=$work/out2
 pipeline CASE="$work/case" OUT="$out" mesh > /dev/null 2>&1
-pipeline CASE="$work/case" OUT="$out" heat > "$work/2.log" 2>&1 &
-job=$!
-for _ in $(seq 200); do
-  compgen -G "$out/.heat.h5.*.tmp" > /dev/null && break
-  sleep 0.05
-done
-sleep 0.3
-kill -TERM -- -"$job"
-if wait "$job"; then fail "make exited 0 after SIGTERM (the stage finished before the signal?)"; fi
-set +m
-# make may exit before its recipe has (it re-raises the signal), while the tool commits its
-# checkpoint and the recipe moves it: wait for that, as a user at the prompt would see it.
-for _ in $(seq 400); do
-  [ -f "$out/heat.h5.stopped" ] && ! compgen -G "$out/.heat.h5.*.tmp" > /dev/null && break
-  sleep 0.05
-done
+interrupt_stage TERM "$out/heat.h5" "$work/2.log" pipeline CASE="$work/case" OUT="$out" heat
 [ ! -e "$out/heat.h5" ] || fail "heat.h5 left in place after SIGTERM"
 case $(status_of "$out/heat.h5.stopped") in
   "stopped: interrupted by SIGTERM"*) ;;
