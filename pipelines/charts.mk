@@ -9,6 +9,7 @@
 #   make -f pipelines/charts.mk dam-break-openfoam  # the 2D dam break by interFoam (volume of fluid), 3 grids, 2 wall conditions
 #   make -j2 -f pipelines/charts.mk contact-conduction  # accuracy against cost, SPH and FEM, two C45 blocks in contact
 #   make -j2 -f pipelines/charts.mk stability-map  # the SPH flow's stability map (2D hydrostatic tank, CFL x h/dp x dp)
+#   make -f pipelines/charts.mk pictures  # the ParaView pictures (pipelines/pictures.mk), part of all where pvbatch is installed
 #   make -j2 -f pipelines/charts.mk SMALL=1 charts-smoke  # both of them reduced (a few points, a short tank run), in
 #                                                  # runs/small/figures, not docs/figures (the test Pipeline.ChartsSmoke)
 #
@@ -17,7 +18,7 @@
 # two (a/40 and a/80, about 5 min on both cores, python3-pysph), the sensitivity study 18 runs at a/40 (under 2 min on both cores),
 # the interFoam cross-check six runs (openfoam; a/20 and a/40 about 15 min on one core, the two a/80 runs an hour or more
 # each: OPENFOAM_CELLS="20 40" skips them); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
-# The contact-conduction chart runs 16 SPH and 16 FEM points (pipelines/contact-conduction.mk), the stability map 36
+# The contact-conduction chart runs 16 SPH and 16 FEM points (pipelines/contact-conduction.mk), the stability map 42
 # tank runs (pipelines/hydrostatic-tank.mk), each point a file made by that pipeline, so -j2 runs two at a time and an
 # interrupted sweep continues.
 include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
@@ -45,6 +46,15 @@ DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
      contact-conduction stability-map
 charts-smoke: contact-conduction stability-map
+# The pictures (pipelines/pictures.mk: ParaView renders of the checkpoints) join `all` where
+# pvbatch is installed (pipelines/setup-debian.sh --paraview); `make pictures` says so where not.
+ifneq ($(shell command -v pvbatch),)
+all: pictures
+endif
+.PHONY: pictures
+pictures:
+	@command -v pvbatch > /dev/null || { echo "pictures: pvbatch is not installed (pipelines/setup-debian.sh --paraview)" >&2; exit 2; }
+	$(MAKE) -f $(TOP)/pipelines/pictures.mk FIG=$(FIG) RUNS=$(RUNS)
 
 dam-break: $(FIG)/dam_break_front.png
 $(FIG)/dam_break_front.png: $(STUDIES)/dam_break_resolution.py $(DAM_COMMON) $(DAM)/dam-break-2d.ini
@@ -115,5 +125,3 @@ $(FIG)/sph_stability_map.png: $(RUNS)/hydrostatic-tank-2d/stability/table.csv $(
 $(RUNS)/hydrostatic-tank-2d/stability/table.csv: FORCE
 	$(MAKE) -f $(TOP)/pipelines/hydrostatic-tank.mk OUT=$(RUNS)/hydrostatic-tank-2d $(TANK_SWEEP) stability
 
-.PHONY: FORCE
-FORCE:

@@ -6,6 +6,10 @@
 #                                           and the cross-checks by other codes (docs/verification/sph-dam-break-cross-checks.md)
 #   pipelines/setup-debian.sh --sanitizers  also clang and its sanitizer and libFuzzer runtimes, for
 #                                           tests/run-sanitizers.sh (docs/reliability.md)
+#   pipelines/setup-debian.sh --paraview    also ParaView (pvbatch) and Xvfb, for the pictures
+#                                           (make -f pipelines/pictures.mk) and the test that opens
+#                                           every checkpoint's XDMF file in ParaView
+# The options can be combined (setup-debian.sh --benchmarks --paraview).
 set -euo pipefail
 
 PACKAGES=(
@@ -20,14 +24,26 @@ PACKAGES=(
   python3-h5py python3-numpy python3-matplotlib  # docs: reading checkpoints without our code, charts
 )
 
-if [ "${1:-}" = "--sanitizers" ]; then
+for option in "$@"; do
+  case $option in
+    --sanitizers|--benchmarks|--paraview) ;;
+    *) echo "setup-debian.sh: unknown option '$option' (expected --benchmarks, --sanitizers or --paraview)" >&2; exit 2 ;;
+  esac
+done
+has() { local o; for o in "${@:2}"; do [ "$o" = "$1" ] && return 0; done; return 1; }
+if has --sanitizers "$@"; then
   # gcc's ASan/UBSan runtimes come with build-essential; libFuzzer needs clang, whose runtimes
   # (ASan, UBSan, TSan, libfuzzer) Debian 12 ships in libclang-rt-14-dev.
   PACKAGES+=(clang libclang-rt-14-dev)
 fi
-if [ "${1:-}" = "--benchmarks" ]; then
+if has --benchmarks "$@"; then
   PACKAGES+=(python3-pysph python3-scipy)  # pipelines/benchmarks/pysph_vs_solidus.sh
   PACKAGES+=(openfoam)  # interFoam: solidus_studies.dam_break_openfoam, solidus_studies.standing_wave_openfoam
+fi
+if has --paraview "$@"; then
+  # pvbatch renders off screen under xvfb-run (Debian's ParaView is built against X11);
+  # pipelines/paraview/*.py, tests/pipeline/test_paraview_opens_checkpoints.sh
+  PACKAGES+=(paraview python3-paraview xvfb xauth)  # pvbatch needs python3-paraview (only recommended)
 fi
 
 missing=()
