@@ -9,9 +9,10 @@
 #   make -j2 -f pipelines/hydrostatic-tank.mk stability # the map's runs and its table (2D)
 #   make -j2 -f pipelines/hydrostatic-tank.mk sweep-resolution sweep-cfl
 #
-# The map's points, $(OUT)/stability/dp<dp>-h<h/dp>-cfl<CFL>.h5, are every CFL of STAB_CFLS at
-# every h/dp of STAB_HS (at dp STAB_DP) and at every dp of STAB_DPS (at h/dp STAB_H), each run
-# to STAB_END with one thread. A run the blow-up guard stops (exit 1, status "stopped:
+# The map's points, $(OUT)/stability/dp<dp>-h<h/dp>-cfl<CFL>[-symplectic].h5, are every CFL of
+# STAB_CFLS at every h/dp of STAB_HS (at dp STAB_DP) and at every dp of STAB_DPS (at h/dp
+# STAB_H) with the default Verlet integrator, and every CFL of STAB_SYMPLECTIC_CFLS with the
+# symplectic one (at STAB_DP, STAB_H), each run to STAB_END with one thread. A run the blow-up guard stops (exit 1, status "stopped:
 # <criterion>") is a result here, kept; any other failure fails the point.
 THIS_MAKEFILE := $(abspath $(lastword $(MAKEFILE_LIST)))
 include $(dir $(THIS_MAKEFILE))conventions.mk
@@ -39,8 +40,11 @@ STAB_H    ?= 1.3
 STAB_DPS  ?= 0.02 0.01 0.0067
 STAB_CFLS ?= 0.1 0.2 0.3 0.4 0.8 1.6 3.2
 STAB_END  ?= 1.5
+# The symplectic integrator (two force evaluations a step) at dp STAB_DP, h/dp STAB_H.
+STAB_SYMPLECTIC_CFLS ?= 0.2 0.4 0.6 0.8 1.2 1.6
 STAB_POINTS := $(sort $(foreach c,$(STAB_CFLS),$(foreach h,$(STAB_HS),dp$(STAB_DP)-h$(h)-cfl$(c)) \
-                                               $(foreach d,$(STAB_DPS),dp$(d)-h$(STAB_H)-cfl$(c))))
+                                               $(foreach d,$(STAB_DPS),dp$(d)-h$(STAB_H)-cfl$(c))) \
+                      $(foreach c,$(STAB_SYMPLECTIC_CFLS),dp$(STAB_DP)-h$(STAB_H)-cfl$(c)-symplectic))
 # A point's settings from its name: $(call setting,dp|h|cfl,STEM).
 setting = $(patsubst $(1)%,%,$(filter $(1)%,$(subst -, ,$(2))))
 
@@ -48,7 +52,8 @@ $(OUT)/stability:
 	mkdir -p $@
 $(OUT)/stability/%.h5: $(INI) $(SPH) $(INFO) | $(OUT)/stability
 	$(SPH) --config $(INI) $(SWEEP_ARGS) --end-time $(STAB_END) --snapshot-interval 0.05 \
-	  --dp $(call setting,dp,$*) --h-factor $(call setting,h,$*) --cfl $(call setting,cfl,$*) --output $@ \
+	  --dp $(call setting,dp,$*) --h-factor $(call setting,h,$*) --cfl $(call setting,cfl,$*) \
+	  --integrator $(if $(filter symplectic,$(subst -, ,$*)),symplectic,verlet) --output $@ \
 	  || { status=$$?; [ $$status -eq 1 ] && $(INFO) $@ | grep -q '^  status: *stopped: ' && \
 	       ! $(INFO) $@ | grep -q 'status: *stopped: interrupted' || exit $$status; \
 	       echo "($@: stopped by the blow-up guard, a point of the map)"; }

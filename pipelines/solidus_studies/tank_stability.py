@@ -75,7 +75,8 @@ def point(args):
         criterion = status[len("stopped: "):].split(" at step")[0]
     else:
         fail(f"{args.checkpoint}: status '{status}' (expected a complete run or one the blow-up guard stopped)")
-    r = dict(dp=float(cfg["dp"]), h_factor=float(cfg["h-factor"]), cfl=float(cfg["cfl"]), verdict=verdict,
+    r = dict(dp=float(cfg["dp"]), h_factor=float(cfg["h-factor"]), cfl=float(cfg["cfl"]),
+             integrator=cfg.get("integrator", "verlet"), verdict=verdict,
              criterion=criterion, pressure_error=error, bound=args.bound, snapshots_used=used,
              last_snapshot_step=steps, checkpoint=os.path.basename(args.checkpoint))
     with csv_file(args.row) as w:
@@ -94,24 +95,32 @@ def chart(args):
     for r in rows:
         for k in ("dp", "h_factor", "cfl", "pressure_error", "bound"):
             r[k] = float(r[k])
-    rows.sort(key=lambda r: (r["dp"], r["h_factor"], r["cfl"]))
+    rows.sort(key=lambda r: (r["integrator"] != "verlet", r["dp"], r["h_factor"], r["cfl"]))
     os.makedirs(args.figures, exist_ok=True)
     base = os.path.join(args.figures, "sph_stability_map")
     with csv_file(base + ".csv") as w:
-        keys = ["dp", "h_factor", "cfl", "verdict", "criterion", "pressure_error", "bound", "snapshots_used"]
+        keys = ["dp", "h_factor", "cfl", "integrator", "verdict", "criterion", "pressure_error", "bound",
+                "snapshots_used"]
         w.writerow(keys)
         for r in rows:
             w.writerow([f"{r[k]:.6g}" if isinstance(r[k], float) else r[k] for k in keys])
     plt = pyplot()
-    # The h/dp panel at the dp most runs share; the dp panel at the h/dp most runs share.
-    dps = [r["dp"] for r in rows]
-    hfs = [r["h_factor"] for r in rows]
+    # The h/dp panel at the dp most runs share; the dp panel at the h/dp most runs share (both
+    # with Verlet); the integrators' panel at both.
+    verlet = [r for r in rows if r["integrator"] == "verlet"]
+    dps = [r["dp"] for r in verlet]
+    hfs = [r["h_factor"] for r in verlet]
     dp_main = max(set(dps), key=dps.count)
     hf_main = max(set(hfs), key=hfs.count)
-    panels = [("h_factor", "h / dp", [r for r in rows if r["dp"] == dp_main], f"dp = {dp_main:g} m"),
-              ("dp", "dp [m]", [r for r in rows if r["h_factor"] == hf_main], f"h = {hf_main:g} dp")]
+    names = sorted({r["integrator"] for r in rows}, key=lambda n: n != "verlet")
+    for r in rows:
+        r["integrator_index"] = names.index(r["integrator"])
+    panels = [("h_factor", "h / dp (Verlet)", [r for r in verlet if r["dp"] == dp_main], f"dp = {dp_main:g} m"),
+              ("dp", "dp [m] (Verlet)", [r for r in verlet if r["h_factor"] == hf_main], f"h = {hf_main:g} dp"),
+              ("integrator_index", "integrator", [r for r in rows if r["dp"] == dp_main and r["h_factor"] == hf_main],
+               f"dp = {dp_main:g} m, h = {hf_main:g} dp")]
     panels = [p for p in panels if len({r[p[0]] for r in p[2]}) > 1] or panels[:1]
-    fig, axes = plt.subplots(1, len(panels), figsize=(max(7.5, 5.5 * len(panels)), 4.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(panels), figsize=(max(7.5, 4.6 * len(panels)), 4.8), squeeze=False)
     bound = rows[0]["bound"]
     for ax, (key, label, mine, fixed) in zip(axes[0], panels):
         for verdict, style in STYLE.items():
@@ -125,6 +134,10 @@ def chart(args):
         ax.margins(x=0.15, y=0.15)
         if key == "dp":
             ax.set_xscale("log")
+        if key == "integrator_index":
+            ax.set_xticks(range(len(names)))
+            ax.set_xticklabels(names)
+            ax.set_xlim(-0.6, len(names) - 0.4)
         ax.set_xlabel(label)
         ax.set_ylabel("CFL number (--cfl)")
         ax.set_title(f"{fixed}", fontsize=9)

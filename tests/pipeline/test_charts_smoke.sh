@@ -2,7 +2,7 @@
 # The reduced charts (make -f pipelines/charts.mk SMALL=1 charts-smoke, with -j2) in a scratch
 # RUNS: the accuracy-against-cost chart of the contact of two blocks (2 x 2 SPH and 2 x 2 FEM
 # points) and the SPH stability map (the 2D tank at dp 0.02 m for 0.3 s, CFL 0.2 and 3 at
-# h/dp 1.3 and 2). Checks:
+# h/dp 1.3 and 2 with Verlet, CFL 0.6 symplectic). Checks:
 #   1. each chart's PNG and the CSV of its numbers are written, with one row per point;
 #   2. the contact chart's errors are finite and below the 60 K jump for the stable settings
 #      (SPH thermal-dt-factor 0.1, every FEM point), and the case file's setting is marked;
@@ -29,7 +29,8 @@ for r in rows:
         assert math.isfinite(e) and 0 < e < 60, f"error {e} K of {r}"
 assert sum(int(r["default"]) for r in rows) >= 1, "the case file's setting is not among the points"
 rows = list(csv.DictReader(open(f"{fig}/sph_stability_map.csv")))
-assert len(rows) == 4, f"{len(rows)} stability rows, expected 4"
+assert len(rows) == 5, f"{len(rows)} stability rows, expected 5"
+assert sum(r["integrator"] == "symplectic" for r in rows) == 1
 for r in rows:
     if float(r["cfl"]) == 3:
         assert r["verdict"] == "guard" and r["criterion"], r
