@@ -57,3 +57,6 @@ $(1): FORCE
 endef
 .PHONY: FORCE
 FORCE:
+# FORCE is this file's only rule: without this line it would become the default goal of every
+# pipeline that includes the file first; emptied, the pipeline's own first target is.
+.DEFAULT_GOAL :=

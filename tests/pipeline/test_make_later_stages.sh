@@ -3,7 +3,8 @@
 # the SPH run -> its error, then the table of both), in a scratch folder on a copy of the case
 # files, then one stage's parameters changed at a time. Checks, from the outputs' modification
 # times (to the nanosecond) and make's own output:
-#   1. the first run makes every output, and make then counts everything as up to date;
+#   1. the first run (make with no goal: all) makes every output, and make then counts everything
+#      as up to date;
 #   2. a changed heat.ini (dt 0.05 -> 0.1) re-runs the heat stage and what follows from it (its
 #      error, the table), not the mesh and not the SPH run; the new heat.h5 records dt = 0.1;
 #   3. a changed mesh.ini re-runs the mesh and the heat stage, not the SPH run;
@@ -34,7 +35,7 @@ sed -i 's/^element-size = .*/element-size = 0.001/' "$work/case/mesh.ini"
 
 # 1. Everything, then nothing.
 what="first run"
-pipeline all > "$work/1.log" 2>&1 || { cat "$work/1.log"; fail "the first run failed"; }
+pipeline > "$work/1.log" 2>&1 || { cat "$work/1.log"; fail "the first run (the default goal) failed"; }
 for f in "${files[@]}"; do [ -s "$out/$f" ] || fail "first run: no $f"; done
 [ "$(grep -c '' "$out/errors.csv")" = 3 ] || fail "errors.csv does not hold a header and two rows"
 pipeline -q "$out/errors.csv" || fail "make counts the finished pipeline as out of date"
@@ -76,7 +77,7 @@ kept=$(stamp "$out/sweep/sph-dp0.001-C0.1.h5")
 rm -f "$out/sweep/fem-e0.002-dt0.1.h5" "$out/sweep/fem-e0.002-dt0.1.row.csv" "$out/sweep/table.csv"
 sweep -j2 sweep > "$work/5b.log" 2>&1 || { cat "$work/5b.log"; fail "$what: the continued sweep failed"; }
 [ "$(grep -c 'solidus-heat\|solidus-sph\|solidus-mesh' "$work/5b.log")" = 1 ] || { cat "$work/5b.log"; fail "$what: not exactly one run"; }
-grep -q -- "--dt 0.1 --output $out/sweep/fem-e0.002-dt0.1.h5" "$work/5b.log" || fail "$what: the lost point was not run"
+grep -q -- "--dt 0.1 .*--output $out/sweep/fem-e0.002-dt0.1.h5" "$work/5b.log" || fail "$what: the lost point was not run"
 [ "$(stamp "$out/sweep/sph-dp0.001-C0.1.h5")" = "$kept" ] || fail "$what: a finished point was run again"
 [ "$(grep -c '' "$out/sweep/table.csv")" = 5 ] || fail "$what: the table lost rows"
 
