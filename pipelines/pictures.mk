@@ -12,7 +12,7 @@ include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 FIG  ?= $(TOP)/docs/figures
 RUNS ?= $(TOP)/runs
 RENDER_PY := $(TOP)/pipelines/paraview/render.py
-RENDER := xvfb-run -a pvbatch $(RENDER_PY)
+RENDER := $(TOP)/pipelines/paraview/pvbatch.sh $(RENDER_PY)
 FREE_FALL_TIMES ?= 0.00 0.10 0.20 0.30
 # The Gleeble cut shows the free span between the grips (z 42.5-82.5 mm of 125 mm) from
 # 1300 degC, with the solidus and liquidus of C45 as isotherms where the specimen reaches them.

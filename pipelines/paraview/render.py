@@ -58,7 +58,7 @@ def scalar_bar(view, lut, title):
     bar.Position = [0.55, 0.05]
     bar.ScalarBarLength = 0.4
     bar.AutomaticLabelFormat = 0
-    bar.LabelFormat = bar.RangeLabelFormat = "%-#6.4g"
+    bar.LabelFormat = bar.RangeLabelFormat = "%-#.4g"
     bar.Visibility = 1
 
 
@@ -138,13 +138,14 @@ def particles(path, when, out):
     ColorBy(dm, ("POINTS", "velocity", "Magnitude"))
     lut = GetColorTransferFunction("velocity")
     lut.ApplyPreset("Viridis (matplotlib)", True)
-    lut.RescaleTransferFunction(0.0, 1.0)
+    lut.RescaleTransferFunction(0.0, 1.5)
     scalar_bar(view, lut, "speed [m/s]")
     view.CameraPosition = [0.9, -0.9, 0.6]
     view.CameraFocalPoint = [0.08, 0.08, 0.0]
     view.CameraViewUp = [0, 0, 1]
     view.ResetCamera()
-    label(view, f"{os.path.basename(path)}: t = {t:.2f} s")
+    view.GetActiveCamera().Dolly(1.6)
+    label(view, f"{os.path.basename(path)}: t = {t:.2f} s; moving particles by speed, walls grey")
     SaveScreenshot(out, view, ImageResolution=[700, 500], CompressionLevel="9")
 
 

@@ -17,7 +17,7 @@ material=$top/cases/materials/c45.csv
 "$bin/solidus-seed/solidus-seed" -q -i "$work/heat.h5" -m "$material" --region whole --dp 0.0005 -o "$work/seed.h5" > /dev/null
 "$bin/solidus-sph/solidus-sph" -q --config "$case_dir/sph.ini" --material "$material" --dp 0.001 --end-time 0.2 --threads 1 -o "$work/sph-heat.h5"
 "$bin/solidus-sph/solidus-sph" -q -i "$work/seed.h5" --max-steps 20 --snapshot-every 5 --threads 1 -o "$work/sph-seed.h5"
-xvfb-run -a "$pvbatch" "$top/pipelines/paraview/check_xdmf.py" "$work/heat.h5" "$work/seed.h5" "$work/sph-heat.h5" \
+"$top/pipelines/paraview/pvbatch.sh" "$top/pipelines/paraview/check_xdmf.py" "$work/heat.h5" "$work/seed.h5" "$work/sph-heat.h5" \
   "$work/sph-seed.h5" > "$work/pv.log" 2>&1 || { cat "$work/pv.log"; fail "ParaView did not read the checkpoints as they are"; }
 cat "$work/pv.log"
 [ "$(grep -c ': as in the file$' "$work/pv.log")" = 4 ] || fail "not every checkpoint was checked"
