@@ -8,6 +8,7 @@
 #   make -f pipelines/charts.mk dam-break-sensitivity  # a/40 with alpha, c0, h, kernel, integrator, diffusion varied
 #   make -f pipelines/charts.mk dam-break-openfoam  # the 2D dam break by interFoam (volume of fluid), 3 grids, 2 wall conditions
 #   make -j2 -f pipelines/charts.mk contact-conduction  # accuracy against cost, SPH and FEM, two C45 blocks in contact
+#   make -j2 -f pipelines/charts.mk transient-cylinder  # accuracy against cost, FEM, the cooling cylinder (Bi = 1)
 #   make -j2 -f pipelines/charts.mk stability-map  # the SPH flow's stability map (2D hydrostatic tank, CFL x h/dp x dp)
 #   make -f pipelines/charts.mk pictures  # the ParaView pictures (pipelines/pictures.mk), part of all where pvbatch is installed
 #   make -j2 -f pipelines/charts.mk SMALL=1 charts-smoke  # both of them reduced (a few points, a short tank run), in
@@ -18,7 +19,8 @@
 # two (a/40 and a/80, about 5 min on both cores, python3-pysph), the sensitivity study 18 runs at a/40 (under 2 min on both cores),
 # the interFoam cross-check six runs (openfoam; a/20 and a/40 about 15 min on one core, the two a/80 runs an hour or more
 # each: OPENFOAM_CELLS="20 40" skips them); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
-# The contact-conduction chart runs 16 SPH and 16 FEM points (pipelines/contact-conduction.mk), the stability map 42
+# The contact-conduction chart runs 16 SPH and 16 FEM points (pipelines/contact-conduction.mk), the transient-cylinder
+# chart 32 FEM points (pipelines/transient-cylinder.mk, about 2 min on both cores), the stability map 48
 # tank runs (pipelines/hydrostatic-tank.mk), each point a file made by that pipeline, so -j2 runs two at a time and an
 # interrupted sweep continues.
 include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
@@ -29,6 +31,7 @@ ifdef SMALL
 RUNS ?= $(TOP)/runs/small
 FIG  ?= $(RUNS)/figures
 CONTACT_SWEEP := SPH_DPS="0.001 0.0005" SPH_CS="0.1 0.4" FEM_SIZES="0.001 0.0005" FEM_DTS="0.2 0.05"
+CYLINDER_SWEEP := FEM_SIZES="0.001667 0.000833" FEM_DTS="0.1021 0.02552"
 TANK_SWEEP := STAB_DP=0.02 STAB_HS="1.3 2.0" STAB_DPS="0.02" STAB_CFLS="0.2 3" STAB_SYMPLECTIC_CFLS=0.6 STAB_END=0.3
 else
 RUNS ?= $(TOP)/runs
@@ -42,10 +45,10 @@ DAM_READERS := $(addprefix $(STUDIES)/,__init__.py checkpoint_input.py study_opt
 DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
 .PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-        contact-conduction stability-map charts-smoke
+        contact-conduction transient-cylinder stability-map charts-smoke
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-     contact-conduction stability-map
-charts-smoke: contact-conduction stability-map
+     contact-conduction transient-cylinder stability-map
+charts-smoke: contact-conduction transient-cylinder stability-map
 # The pictures (pipelines/pictures.mk: ParaView renders of the checkpoints) join `all` where
 # pvbatch is installed (pipelines/setup-debian.sh --paraview); `make pictures` says so where not.
 ifneq ($(shell command -v pvbatch),)
@@ -113,14 +116,22 @@ $(RUNS)/gleeble-c45/heat.h5: FORCE
 contact-conduction: $(FIG)/contact_conduction_accuracy.png
 $(FIG)/contact_conduction_accuracy.png: $(RUNS)/contact-conduction/sweep/table.csv $(STUDY_BASE) \
                                         $(addprefix $(TOP)/cases/contact-conduction/,sph.ini mesh.ini heat.ini) \
-                                        $(addprefix $(STUDIES)/,contact_conduction.py material_table.py)
+                                        $(addprefix $(STUDIES)/,contact_conduction.py material_table.py accuracy_chart.py study_options.py)
 	$(STUDY).contact_conduction chart $< --case $(TOP)/cases/contact-conduction --figures $(FIG)
 $(RUNS)/contact-conduction/sweep/table.csv: FORCE
 	$(MAKE) -f $(TOP)/pipelines/contact-conduction.mk OUT=$(RUNS)/contact-conduction $(CONTACT_SWEEP) sweep
 
+transient-cylinder: $(FIG)/fem_transient_cylinder_accuracy.png
+$(FIG)/fem_transient_cylinder_accuracy.png: $(RUNS)/transient-cylinder/sweep/table.csv $(STUDY_BASE) \
+                                            $(addprefix $(TOP)/cases/transient-cylinder/,mesh.ini heat.ini) \
+                                            $(addprefix $(STUDIES)/,transient_cylinder.py material_table.py accuracy_chart.py study_options.py)
+	$(STUDY).transient_cylinder chart $< --case $(TOP)/cases/transient-cylinder --figures $(FIG)
+$(RUNS)/transient-cylinder/sweep/table.csv: FORCE
+	$(MAKE) -f $(TOP)/pipelines/transient-cylinder.mk OUT=$(RUNS)/transient-cylinder $(CYLINDER_SWEEP) sweep
+
 stability-map: $(FIG)/sph_stability_map.png
 $(FIG)/sph_stability_map.png: $(RUNS)/hydrostatic-tank-2d/stability/table.csv $(STUDY_BASE) \
-                              $(addprefix $(STUDIES)/,tank_stability.py contact_conduction.py)
+                              $(addprefix $(STUDIES)/,tank_stability.py study_options.py)
 	$(STUDY).tank_stability chart $< --figures $(FIG)
 $(RUNS)/hydrostatic-tank-2d/stability/table.csv: FORCE
 	$(MAKE) -f $(TOP)/pipelines/hydrostatic-tank.mk OUT=$(RUNS)/hydrostatic-tank-2d $(TANK_SWEEP) stability

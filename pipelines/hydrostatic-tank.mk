@@ -23,7 +23,7 @@ OUT ?= $(TOP)/runs/hydrostatic-tank-$(DIM)d
 
 include $(dir $(THIS_MAKEFILE))sph-scene.mk
 
-TANK_STUDY := $(STUDY_BASE) $(addprefix $(STUDIES)/,tank_stability.py contact_conduction.py)
+TANK_STUDY := $(STUDY_BASE) $(addprefix $(STUDIES)/,tank_stability.py study_options.py)
 # The verdict's bound on the mid-depth pressure (the 2 % of docs/verification/sph-hydrostatic-tank.md).
 PRESSURE_BOUND ?= 0.02
 

@@ -4,10 +4,12 @@ traceback, and a result is never left half written:
 
 - open_checkpoint(path, stage): the HDF5 file of a Solidus checkpoint of that stage
   (schema "solidus-checkpoint", attribute stage = "sph", "heat", ...) holding a snapshot;
+  parse_config(text): the resolved configuration it stores (root attribute `config`) as a dict;
 - values(group, name, unit, path): a dataset's values after checking its 'unit' attribute
   (the tools check it on read too: a 2D mass is in kg/m, a 3D one in kg);
 - snapshots(f, path): each snapshot of a scene's run with its fluid species, in step order;
   fluid_snapshots(path, ...): the fluid particles' positions (and other records) of each;
+- read_csv_rows(paths): the rows of CSV files (a sweep's table);
 - run_tool(command): a tool's run, its failure one line;
 - atomic(path): a temporary name beside path that is renamed onto it when the block ends
   without an error; csv_file(path) and write_table(path, rows): a CSV written so;
@@ -26,7 +28,8 @@ def fail(message):
     raise SystemExit(f"{os.path.basename(sys.argv[0])}: {message}")
 
 
-def _text(value):
+def text(value):
+    """An HDF5 string attribute or dataset element as str (None stays None)."""
     return value.decode() if isinstance(value, bytes) else (None if value is None else str(value))
 
 
@@ -41,7 +44,7 @@ def open_checkpoint(path, stage):
         f = h5py.File(path, "r")
     except OSError:
         fail(f"{path}: not an HDF5 file (expected {expected})")
-    schema, got = _text(f.attrs.get("schema")), _text(f.attrs.get("stage"))
+    schema, got = text(f.attrs.get("schema")), text(f.attrs.get("stage"))
     if schema != "solidus-checkpoint" or got is None:
         f.close()
         fail(f"{path}: not a Solidus checkpoint (expected {expected})")
@@ -54,12 +57,22 @@ def open_checkpoint(path, stage):
     return f
 
 
+def parse_config(config):
+    """The resolved configuration a checkpoint stores (root attribute `config`) as a dict of strings."""
+    out = {}
+    for line in config.splitlines():
+        if "=" in line:
+            k, v = line.split("=", 1)
+            out[k.strip()] = v.strip().strip('"')
+    return out
+
+
 def values(group, name, unit, path):
     """group[name][()] after checking its 'unit' attribute is `unit` (None: not checked)."""
     if name not in group:
         fail(f"{path}: no {group.name}/{name} (expected {unit or 'a dataset'})")
     ds = group[name]
-    got = _text(ds.attrs.get("unit"))
+    got = text(ds.attrs.get("unit"))
     if unit is not None and got != unit:
         fail(f"{path}: {ds.name} is in '{got}', expected '{unit}'")
     return ds[()]
@@ -94,6 +107,19 @@ def fluid_snapshots(path, *records):
             yield (g.attrs["time"], values(sp, "position/x", "m", path)[fluid],
                    values(sp, "position/y", "m", path)[fluid],
                    *(values(sp, r, units.get(r), path)[fluid] for r in records))
+
+
+def read_csv_rows(paths):
+    """The rows (dicts of strings) of the CSV files `paths`, one after the other."""
+    import csv
+    rows = []
+    for p in paths:
+        try:
+            with open(p, newline="") as fh:
+                rows.extend(csv.DictReader(fh))
+        except OSError as e:
+            fail(f"{p}: cannot read it ({e.strerror})")
+    return rows
 
 
 def run_tool(command, **kwargs):

@@ -24,9 +24,9 @@ import math
 import os
 import numpy as np
 
-from .checkpoint_input import csv_file, fail, open_checkpoint, pyplot, save_chart, values
+from .accuracy_chart import ini_value, publish, sweep_cli
+from .checkpoint_input import csv_file, fail, open_checkpoint, parse_config, read_csv_rows, text, values
 from .material_table import read_material
-from .study_options import point_and_chart
 
 KELVIN = 273.15
 # The temperature range of each problem [K]: the SPH blocks' 1580 - 1520, the FEM's 1580 - 1550.
@@ -42,20 +42,6 @@ def erfcx(b):
         term *= -(2 * n - 1) / (2 * b * b)
         s += term
     return s / (b * math.sqrt(math.pi))
-
-
-def parse_config(text):
-    """The resolved configuration a checkpoint stores (root attribute `config`) as a dict of strings."""
-    out = {}
-    for line in text.splitlines():
-        if "=" in line:
-            k, v = line.split("=", 1)
-            out[k.strip()] = v.strip().strip('"')
-    return out
-
-
-def _text(v):
-    return v.decode() if isinstance(v, bytes) else str(v)
 
 
 def two_bodies(x, t, t1_c, t2_c, props):
@@ -105,7 +91,7 @@ def overshoot(temp, a, b):
 
 
 def evaluate_sph(f, path, mat):
-    cfg = parse_config(_text(f.attrs["config"]))
+    cfg = parse_config(text(f.attrs["config"]))
     step = max(f["data"].keys(), key=int)
     g = f["data"][step]
     sp = g["particles"]["fluid"]
@@ -127,8 +113,8 @@ def evaluate_sph(f, path, mat):
 
 
 def evaluate_heat(f, path, mat):
-    cfg = parse_config(_text(f.attrs["config"]))
-    mesh_cfg = parse_config(_text(f["provenance/config"][0]))
+    cfg = parse_config(text(f.attrs["config"]))
+    mesh_cfg = parse_config(text(f["provenance/config"][0]))
     step = max(f["data"].keys(), key=int)
     g = f["data"][step]
     t = float(g.attrs["time"])
@@ -145,7 +131,7 @@ def evaluate_heat(f, path, mat):
 
 def point(args):
     with open_checkpoint(args.checkpoint, None) as f:
-        stage, status = _text(f.attrs["stage"]), _text(f.attrs["status"])
+        stage, status = text(f.attrs["stage"]), text(f.attrs["status"])
         mat = read_material(args.material)
         if stage == "sph":
             r = evaluate_sph(f, args.checkpoint, mat)
@@ -163,19 +149,6 @@ def point(args):
         w.writerow([f"{v:.6g}" if isinstance(v, float) else v for v in r.values()])
 
 
-def read_csv_rows(paths):
-    """The rows (dicts of strings) of the CSV files `paths`, one after the other."""
-    import csv
-    rows = []
-    for p in paths:
-        try:
-            with open(p, newline="") as fh:
-                rows.extend(csv.DictReader(fh))
-        except OSError as e:
-            fail(f"{p}: cannot read it ({e.strerror})")
-    return rows
-
-
 def read_rows(paths):
     rows = read_csv_rows(paths)
     for r in rows:
@@ -185,23 +158,14 @@ def read_rows(paths):
     return rows
 
 
-def ini_value(path, key):
-    for line in open(path, encoding="utf-8"):
-        text = line.split("#", 1)[0]
-        if "=" in text and text.split("=", 1)[0].strip() == key:
-            return float(text.split("=", 1)[1].strip().strip('"'))
-    fail(f"{path}: no '{key}'")
-
-
-def pareto(rows):
-    """The rows no other row beats in both wall time and error (the front, by wall time)."""
-    ok = sorted((r for r in rows if math.isfinite(r["error_K"])), key=lambda r: (r["wall_s"], r["error_K"]))
-    front, best = [], math.inf
-    for r in ok:
-        if r["error_K"] < best:
-            front.append(r)
-            best = r["error_K"]
-    return front
+# The chart: its file name, title, axis labels and the error drawn at the top.
+CHART = dict(
+    name="contact_conduction_accuracy",
+    title="Contact of two liquid C45 blocks at 1580/1520 °C: error against cost, SPH and FEM\n"
+          "(red x: diverged, a temperature outside the initial range by > 1 % of it; error capped at 60 K)",
+    ylabel="largest |T - T_exact| at t = 0.8 s [K]  (jump 60 K)",
+    count_label="particles (SPH, 2D) or nodes (FEM, 3D)",
+    top=60.0)
 
 
 def chart(args):
@@ -209,78 +173,25 @@ def chart(args):
     if not rows:
         fail("no rows to chart")
     case = args.case
-    defaults = {"SPH": (ini_value(os.path.join(case, "sph.ini"), "dp"),
-                        ini_value(os.path.join(case, "sph.ini"), "thermal-dt-factor")),
-                "FEM": (ini_value(os.path.join(case, "mesh.ini"), "element-size"),
-                        ini_value(os.path.join(case, "heat.ini"), "dt"))}
+    value = lambda file, key: float(ini_value(os.path.join(case, file), key))
+    defaults = {"SPH": (value("sph.ini", "dp"), value("sph.ini", "thermal-dt-factor")),
+                "FEM": (value("mesh.ini", "element-size"), value("heat.ini", "dt"))}
     for r in rows:
         r["diverged"] = int(not math.isfinite(r["error_K"]) or r["overshoot_K"] > 0.01 * JUMP[r["method"]])
-    front = pareto([r for r in rows if not r["diverged"]])
     for r in rows:
         d = defaults[r["method"]]
         r["default"] = int(math.isclose(r["resolution_m"], d[0]) and math.isclose(r["time_step_setting"], d[1]))
-        r["pareto"] = int(r in front)
+        r.update(family=r["method"], series=r["time_step_setting"], floor_K=r["reference_spread_K"],
+                 series_label=(f"SPH C = {r['time_step_setting']:g}" if r["method"] == "SPH"
+                               else f"FEM dt = {r['time_step_setting']:g} s"))
     rows.sort(key=lambda r: (r["method"], r["time_step_setting"], -r["resolution_m"]))
-    os.makedirs(args.figures, exist_ok=True)
-    base = os.path.join(args.figures, "contact_conduction_accuracy")
     keys = ["method", "resolution_m", "time_step_name", "time_step_setting", "count", "steps", "time_s",
             "wall_s", "error_K", "reference_spread_K", "overshoot_K", "default", "pareto", "diverged", "status"]
-    with csv_file(base + ".csv") as w:
-        w.writerow(keys)
-        for r in rows:
-            w.writerow([f"{r[k]:.6g}" if isinstance(r[k], float) else r[k] for k in keys])
-
-    plt = pyplot()
-    fig, axes = plt.subplots(1, 2, figsize=(13, 4.6), sharey=True)
-    colours = {"SPH": plt.cm.Blues, "FEM": plt.cm.Oranges}
-    markers = {"SPH": "o", "FEM": "s"}
-    top = 60.0
-    for method in ("SPH", "FEM"):
-        mine = [r for r in rows if r["method"] == method]
-        settings = sorted({r["time_step_setting"] for r in mine})
-        for i, s in enumerate(settings):
-            pts = sorted((r for r in mine if r["time_step_setting"] == s), key=lambda r: r["count"])
-            colour = colours[method](0.45 + 0.5 * i / max(1, len(settings) - 1))
-            name = "C" if method == "SPH" else "dt"
-            label = f"{method} {name} = {s:g}" + (" s" if method == "FEM" else "")
-            for ax, xkey in zip(axes, ("wall_s", "count")):
-                xs = [r[xkey] for r in pts]
-                es = [min(r["error_K"], top) if math.isfinite(r["error_K"]) else top for r in pts]
-                ax.plot(xs, es, marker=markers[method], color=colour, label=label if ax is axes[0] else None)
-                for r, xv, e in zip(pts, xs, es):
-                    if r["diverged"]:
-                        ax.plot([xv], [e], "x", color="red", ms=10, mew=2)
-    for ax, xkey in zip(axes, ("wall_s", "count")):
-        d = [r for r in rows if r["default"]]
-        ax.plot([r[xkey] for r in d], [r["error_K"] for r in d], "*", ms=18, mfc="none", mec="black", mew=1.5,
-                label="case file's setting" if ax is axes[0] else None)
-        floor = max(r["reference_spread_K"] for r in rows)
-        ax.axhspan(1e-4, floor, color="0.85", zorder=0, label="reference's own spread" if ax is axes[0] else None)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_ylim(max(1e-3, 0.3 * min(r["error_K"] for r in rows if r["error_K"] > 0)), 2 * top)
-        ax.grid(True, which="both", alpha=0.3)
-    axes[0].plot([r["wall_s"] for r in front], [r["error_K"] for r in front], "o-", color="green", lw=5, ms=14,
-                 alpha=0.35, label="Pareto front (error against wall time)", zorder=0)
-    axes[0].set_xlabel("wall time of the run [s] (one thread)")
-    axes[1].set_xlabel("particles (SPH, 2D) or nodes (FEM, 3D)")
-    axes[0].set_ylabel("largest |T - T_exact| at t = 0.8 s [K]  (jump 60 K)")
-    fig.legend(fontsize=7, loc="center right")
-    fig.suptitle("Contact of two liquid C45 blocks at 1580/1520 °C: error against cost, SPH and FEM\n"
-                 "(red x: diverged, a temperature outside the initial range by > 1 % of it; error capped at 60 K)", fontsize=10)
-    fig.tight_layout(rect=(0, 0, 0.8, 1))
-    save_chart(fig, base + ".png", dpi=100)
+    publish(rows, args.figures, keys, **CHART)
 
 
 def main():
-    def add_point(p):
-        p.add_argument("--material", required=True)
-        p.add_argument("--wall", required=True, help="file holding the run's wall time [s]")
-
-    def add_chart(c):
-        c.add_argument("--case", required=True, help="cases/contact-conduction (its settings are marked)")
-
-    point_and_chart(__doc__, add_point, add_chart, point, chart)
+    sweep_cli(__doc__, "cases/contact-conduction (its settings are marked)", point, chart)
 
 
 if __name__ == "__main__":

@@ -23,8 +23,7 @@ import os
 
 import numpy as np
 
-from .checkpoint_input import csv_file, fail, open_checkpoint, pyplot, save_chart, values
-from .contact_conduction import _text, parse_config, read_csv_rows
+from .checkpoint_input import csv_file, fail, open_checkpoint, parse_config, pyplot, read_csv_rows, save_chart, text, values
 from .study_options import point_and_chart
 
 G_DEFAULT = 9.80665
@@ -63,8 +62,8 @@ def mid_depth_pressure_error(f, path, cfg):
 
 def point(args):
     with open_checkpoint(args.checkpoint, "sph") as f:
-        cfg = parse_config(_text(f.attrs["config"]))
-        status = _text(f.attrs["status"])
+        cfg = parse_config(text(f.attrs["config"]))
+        status = text(f.attrs["status"])
         error, used = mid_depth_pressure_error(f, args.checkpoint, cfg) if status == "complete" else (math.nan, 0)
         steps = max(int(s) for s in f["data"].keys())
     if status == "complete":

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The reduced charts (make -f pipelines/charts.mk SMALL=1 charts-smoke, with -j2) in a scratch
-# RUNS: the accuracy-against-cost chart of the contact of two blocks (2 x 2 SPH and 2 x 2 FEM
-# points) and the SPH stability map (the 2D tank at dp 0.02 m for 0.3 s, CFL 0.2 and 3 at
+# RUNS: the accuracy-against-cost charts of the contact of two blocks (2 x 2 SPH and 2 x 2 FEM
+# points) and of the cooling cylinder (2 x 2 x 2 FEM points), and the SPH stability map (the 2D tank at dp 0.02 m for 0.3 s, CFL 0.2 and 3 at
 # h/dp 1.3 and 2 with Verlet, CFL 0.6 symplectic). Checks:
 #   1. each chart's PNG and the CSV of its numbers are written, with one row per point;
 #   2. the contact chart's errors are finite and below the 60 K jump for the stable settings
-#      (SPH thermal-dt-factor 0.1, every FEM point), and the case file's setting is marked;
+#      (SPH thermal-dt-factor 0.1, every FEM point), and the case file's setting is marked; the
+#      cylinder's within 10 K of the series;
 #   3. the map's CFL 3 runs were stopped by the guard, their criterion named in the CSV and in
 #      the checkpoint's status (solidus-info), and its CFL 0.2 runs ran to their end;
 #   4. a second make runs nothing.
@@ -13,7 +14,7 @@ source "$(dirname "$0")/pipeline_test_lib.sh"
 charts() { make --no-print-directory -j2 -f "$top/pipelines/charts.mk" SMALL=1 BIN="$bin" RUNS="$work" "$@"; }
 charts charts-smoke > "$work/1.log" 2>&1 || { cat "$work/1.log"; fail "make charts-smoke failed"; }
 fig=$work/figures
-for f in contact_conduction_accuracy sph_stability_map; do
+for f in contact_conduction_accuracy fem_transient_cylinder_accuracy sph_stability_map; do
   [ -s "$fig/$f.png" ] || fail "no $f.png"
   [ -s "$fig/$f.csv" ] || fail "no $f.csv"
 done
@@ -28,6 +29,10 @@ for r in rows:
     if r["method"] == "FEM" or float(r["time_step_setting"]) == 0.1:
         assert math.isfinite(e) and 0 < e < 60, f"error {e} K of {r}"
 assert sum(int(r["default"]) for r in rows) >= 1, "the case file's setting is not among the points"
+rows = list(csv.DictReader(open(f"{fig}/fem_transient_cylinder_accuracy.csv")))
+assert len(rows) == 8, f"{len(rows)} cylinder rows, expected 8"
+for r in rows:  # every setting of the reduced sweep lies within 2 % of the 500 K range
+    assert 0 < float(r["error_K"]) < 10, r
 rows = list(csv.DictReader(open(f"{fig}/sph_stability_map.csv")))
 assert len(rows) == 5, f"{len(rows)} stability rows, expected 5"
 assert sum(r["integrator"] == "symplectic" for r in rows) == 1
