@@ -19,7 +19,7 @@
 # two (a/40 and a/80, about 5 min on both cores, python3-pysph), the sensitivity study 18 runs at a/40 (under 2 min on both cores),
 # the interFoam cross-check six runs (openfoam; a/20 and a/40 about 15 min on one core, the two a/80 runs an hour or more
 # each: OPENFOAM_CELLS="20 40" skips them); the heating chart needs the Gleeble heat stage (pipelines/gleeble-c45.mk).
-# The contact-conduction chart runs 16 SPH and 16 FEM points (pipelines/contact-conduction.mk), the transient-cylinder
+# The contact-conduction chart runs 20 SPH and 16 FEM points (pipelines/contact-conduction.mk), the transient-cylinder
 # chart 32 FEM points (pipelines/transient-cylinder.mk, about 2 min on both cores), the stability map 48
 # tank runs (pipelines/hydrostatic-tank.mk), each point a file made by that pipeline, so -j2 runs two at a time and an
 # interrupted sweep continues.
@@ -30,7 +30,7 @@ include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 ifdef SMALL
 RUNS ?= $(TOP)/runs/small
 FIG  ?= $(RUNS)/figures
-CONTACT_SWEEP := SPH_DPS="0.001 0.0005" SPH_CS="0.1 0.4" FEM_SIZES="0.001 0.0005" FEM_DTS="0.2 0.05"
+CONTACT_SWEEP := SPH_DPS="0.001 0.0005" SPH_CS="0.1 0.4" SPH_HS= FEM_SIZES="0.001 0.0005" FEM_DTS="0.2 0.05"
 CYLINDER_SWEEP := FEM_SIZES="0.001667 0.000833" FEM_DTS="0.1021 0.02552"
 TANK_SWEEP := STAB_DP=0.02 STAB_HS="1.3 2.0" STAB_DPS="0.02" STAB_CFLS="0.2 3" STAB_SYMPLECTIC_CFLS=0.6 STAB_END=0.3
 else

@@ -13,7 +13,8 @@
 # own parameters (mesh.ini, heat.ini, sph.ini and the material), so editing one re-runs that
 # stage and what follows, nothing before it. Each run's wall time is kept beside it (.wall,
 # pipelines/timed.sh) and its error against the reference in <run>.row.csv.
-# The sweeps: SPH at every dp of SPH_DPS with every --thermal-dt-factor of SPH_CS; FEM at every
+# The sweeps: SPH at every dp of SPH_DPS with every --thermal-dt-factor of SPH_CS (and with
+# --h-factor SPH_HS at 0.1); FEM at every
 # element size of FEM_SIZES with every --dt of FEM_DTS; each point a file under $(OUT)/sweep/,
 # one thread each, so `make -j2` runs two at a time and an interrupted sweep continues.
 THIS_MAKEFILE := $(abspath $(lastword $(MAKEFILE_LIST)))
@@ -34,7 +35,10 @@ SPH_DPS   ?= 0.001 0.0005 0.00025 0.000125
 SPH_CS    ?= 0.05 0.1 0.2 0.4
 FEM_SIZES ?= 0.002 0.001 0.0005 0.00025
 FEM_DTS   ?= 0.2 0.1 0.05 0.025
-SPH_POINTS := $(foreach d,$(SPH_DPS),$(foreach c,$(SPH_CS),sph-dp$(d)-C$(c)))
+# and at C = 0.1 with every h/dp of SPH_HS beside the case file's 1.3 (above 1.6 the kernel of
+# the mid-height rows would reach the free edges at dp = 1 mm)
+SPH_HS    ?= 1.6
+SPH_POINTS := $(foreach d,$(SPH_DPS),$(foreach c,$(SPH_CS),sph-dp$(d)-C$(c)) $(foreach h,$(SPH_HS),sph-dp$(d)-C0.1-h$(h)))
 FEM_POINTS := $(foreach e,$(FEM_SIZES),$(foreach t,$(FEM_DTS),fem-e$(e)-dt$(t)))
 
 .PHONY: sph errors sweep clean resume-sph restart-from-mesh restart-from-heat restart-from-sph
@@ -73,7 +77,8 @@ restart-from-sph:
 # succeeds.
 $(OUT)/sweep/sph-%.h5: $(CASE)/sph.ini $(MATERIAL) $(SPH) | $(OUT)/sweep
 	$(TIMED) $@.wall $(SPH) --quiet --config $(CASE)/sph.ini --material $(MATERIAL) --threads 1 \
-	  --dp $(call setting,dp,$*) --thermal-dt-factor $(call setting,C,$*) --output $@
+	  --dp $(call setting,dp,$*) --thermal-dt-factor $(call setting,C,$*) \
+	  $(if $(call setting,h,$*),--h-factor $(call setting,h,$*)) --output $@
 
 $(eval $(call point-list,$(OUT)/sweep/points.txt,$(SPH_POINTS) $(FEM_POINTS)))
 $(OUT)/sweep/table.csv: $(foreach p,$(SPH_POINTS) $(FEM_POINTS),$(OUT)/sweep/$(p).row.csv) $(OUT)/sweep/points.txt

@@ -106,7 +106,8 @@ def evaluate_sph(f, path, mat):
     rho = float(cfg["rho-ref"])
     ref, spread = _spread(lambda props: two_bodies(x[row], t, t1, t2, props), mat, lambda tc: rho,
                           (min(t1, t2), max(t1, t2)))
-    return dict(method="SPH", resolution_m=dp, time_step_setting=float(cfg["thermal-dt-factor"]),
+    return dict(method="SPH", resolution_m=dp, h_factor=float(cfg["h-factor"]),
+                time_step_setting=float(cfg["thermal-dt-factor"]),
                 time_step_name="thermal-dt-factor", count=int(x.size), steps=int(step), time_s=t,
                 error_K=float(np.max(np.abs(temp[row] - ref))), reference_spread_K=spread,
                 overshoot_K=overshoot(temp, t1, t2))
@@ -123,7 +124,8 @@ def evaluate_heat(f, path, mat):
     t0, tf, h = float(cfg["initial-C"]), float(cfg["grip-C"]), float(cfg["contact-h"])
     ref, spread = _spread(lambda props: robin_body(x, t, t0, tf, h, props), mat,
                           lambda tc: mat.property("rho", tc), (min(t0, tf), max(t0, tf)))
-    return dict(method="FEM", resolution_m=float(mesh_cfg["element-size"]), time_step_setting=float(cfg["dt"]),
+    return dict(method="FEM", resolution_m=float(mesh_cfg["element-size"]), h_factor=math.nan,
+                time_step_setting=float(cfg["dt"]),
                 time_step_name="dt [s]", count=int(x.size), steps=int(step), time_s=t,
                 error_K=float(np.max(np.abs(temp - ref))), reference_spread_K=spread,
                 overshoot_K=overshoot(temp, t0, tf))
@@ -152,7 +154,8 @@ def point(args):
 def read_rows(paths):
     rows = read_csv_rows(paths)
     for r in rows:
-        for k in ("resolution_m", "time_step_setting", "wall_s", "error_K", "reference_spread_K", "overshoot_K"):
+        for k in ("resolution_m", "h_factor", "time_step_setting", "wall_s", "error_K", "reference_spread_K",
+                  "overshoot_K"):
             r[k] = float(r[k])
         r["count"] = int(r["count"])
     return rows
@@ -174,18 +177,25 @@ def chart(args):
         fail("no rows to chart")
     case = args.case
     value = lambda file, key: float(ini_value(os.path.join(case, file), key))
+    h_case = value("sph.ini", "h-factor")
     defaults = {"SPH": (value("sph.ini", "dp"), value("sph.ini", "thermal-dt-factor")),
                 "FEM": (value("mesh.ini", "element-size"), value("heat.ini", "dt"))}
     for r in rows:
         r["diverged"] = int(not math.isfinite(r["error_K"]) or r["overshoot_K"] > 0.01 * JUMP[r["method"]])
     for r in rows:
         d = defaults[r["method"]]
-        r["default"] = int(math.isclose(r["resolution_m"], d[0]) and math.isclose(r["time_step_setting"], d[1]))
-        r.update(family=r["method"], series=r["time_step_setting"], floor_K=r["reference_spread_K"],
-                 series_label=(f"SPH C = {r['time_step_setting']:g}" if r["method"] == "SPH"
-                               else f"FEM dt = {r['time_step_setting']:g} s"))
-    rows.sort(key=lambda r: (r["method"], r["time_step_setting"], -r["resolution_m"]))
-    keys = ["method", "resolution_m", "time_step_name", "time_step_setting", "count", "steps", "time_s",
+        other_h = r["method"] == "SPH" and not math.isclose(r["h_factor"], h_case)
+        r["default"] = int(math.isclose(r["resolution_m"], d[0]) and math.isclose(r["time_step_setting"], d[1])
+                           and not other_h)
+        if r["method"] == "FEM":
+            family, label = "FEM", f"FEM dt = {r['time_step_setting']:g} s"
+        elif other_h:  # its own family: one line per h/dp
+            family, label = f"SPH h = {r['h_factor']:g} dp", f"SPH C = {r['time_step_setting']:g}, h = {r['h_factor']:g} dp"
+        else:
+            family, label = "SPH", f"SPH C = {r['time_step_setting']:g}"
+        r.update(family=family, series=r["time_step_setting"], floor_K=r["reference_spread_K"], series_label=label)
+    rows.sort(key=lambda r: (r["method"], r["family"], r["time_step_setting"], -r["resolution_m"]))
+    keys = ["method", "resolution_m", "h_factor", "time_step_name", "time_step_setting", "count", "steps", "time_s",
             "wall_s", "error_K", "reference_spread_K", "overshoot_K", "default", "pareto", "diverged", "status"]
     publish(rows, args.figures, keys, **CHART)
 

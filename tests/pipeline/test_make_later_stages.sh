@@ -50,7 +50,7 @@ grep -q "solidus-heat --quiet --config $work/case/heat.ini" "$work/2.log" || fai
 ! grep -q "solidus-mesh\|solidus-sph" "$work/2.log" || { cat "$work/2.log"; fail "$what: make ran the mesh or the SPH stage"; }
 /usr/bin/python3 -c "import h5py, sys; sys.exit(0 if 'dt=0.1\n' in h5py.File(sys.argv[1]).attrs['config'] else 1)" \
   "$out/heat.h5" || fail "$what: heat.h5 does not record dt = 0.1"
-grep -q "^FEM,0.001,0.1," "$out/errors.csv" || fail "$what: errors.csv has no FEM row at dt 0.1"
+grep -q "^FEM,0.001,nan,0.1," "$out/errors.csv" || fail "$what: errors.csv has no FEM row at dt 0.1"
 record
 
 # 3. The mesh's parameters.
@@ -70,7 +70,7 @@ expect sph.h5 sph.row.csv errors.csv -- mesh.h5 heat.h5 heat.row.csv
 
 # 5. A sweep of four points, one of them lost as an interrupt leaves it.
 what="interrupted sweep"
-sweep() { pipeline SPH_DPS="0.001" SPH_CS="0.1 0.2" FEM_SIZES="0.002" FEM_DTS="0.2 0.1" "$@"; }
+sweep() { pipeline SPH_DPS="0.001" SPH_CS="0.1 0.2" SPH_HS= FEM_SIZES="0.002" FEM_DTS="0.2 0.1" "$@"; }
 sweep -j2 sweep > "$work/5.log" 2>&1 || { cat "$work/5.log"; fail "$what: the sweep failed"; }
 [ "$(grep -c '' "$out/sweep/table.csv")" = 5 ] || fail "$what: the table does not hold a header and four rows"
 kept=$(stamp "$out/sweep/sph-dp0.001-C0.1.h5")
@@ -84,7 +84,7 @@ grep -q -- "--dt 0.1 .*--output $out/sweep/fem-e0.002-dt0.1.h5" "$work/5b.log" |
 # 6. A point added to a finished sweep is run and joins its table (under .SECONDARY make would
 #    otherwise count the table as up to date: conventions.mk, point-list).
 what="sweep with a point added"
-pipeline SPH_DPS="0.001" SPH_CS="0.1 0.2 0.05" FEM_SIZES="0.002" FEM_DTS="0.2 0.1" sweep > "$work/6.log" 2>&1 ||
+pipeline SPH_DPS="0.001" SPH_CS="0.1 0.2 0.05" SPH_HS= FEM_SIZES="0.002" FEM_DTS="0.2 0.1" sweep > "$work/6.log" 2>&1 ||
   { cat "$work/6.log"; fail "$what: the sweep failed"; }
 [ "$(grep -c 'solidus-heat\|solidus-sph\|solidus-mesh' "$work/6.log")" = 1 ] || { cat "$work/6.log"; fail "$what: not exactly one run"; }
 [ "$(grep -c '' "$out/sweep/table.csv")" = 6 ] || fail "$what: the table does not hold the new point"
