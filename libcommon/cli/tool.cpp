@@ -1,8 +1,10 @@
 #include "cli/tool.hpp"
 
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -99,6 +101,12 @@ std::string rerunnable_config(const CLI::App& app) {
 }
 
 }  // namespace
+
+void wait_passively_unless_told(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY")) return;
+  if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+  execv("/proc/self/exe", argv);  // returns only on failure: the run goes on with OpenMP's default
+}
 
 int run_tool(int argc, char** argv, const ToolInfo& info,
              const std::function<void(CLI::App&)>& add_options,

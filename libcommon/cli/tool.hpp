@@ -34,6 +34,13 @@ struct ToolContext {
   Progress* progress = nullptr;
 };
 
+// Where OMP_WAIT_POLICY is not set, sets it to passive and runs the program again (OpenMP reads
+// it once, as the program loads): threads that spin at the step loop's barriers made a 2-thread
+// run 12x slower than one thread on a 2-core machine doing other work, where sleeping costs ~3 %
+// on a quiet one (docs/performance.md). A tool's main() calls it first; setting the variable
+// (active) keeps OpenMP's default. Returns only if it did not run the program again.
+void wait_passively_unless_told(char** argv);
+
 // Parses argv with the options `add_options` declares, then calls `run`.
 // Returns the process exit code; main() is `return solidus::cli::run_tool(...)`.
 int run_tool(int argc, char** argv, const ToolInfo& info,

@@ -7,6 +7,7 @@
 #include "fem/heating_stage.hpp"
 
 int main(int argc, char** argv) {
+  solidus::cli::wait_passively_unless_told(argv);
   solidus::fem::HeatStageOptions o;
   return solidus::cli::run_tool(
       argc, argv,

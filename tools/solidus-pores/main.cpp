@@ -6,6 +6,7 @@
 #include "pores/pores_stage.hpp"
 
 int main(int argc, char** argv) {
+  solidus::cli::wait_passively_unless_told(argv);
   solidus::pores::PoresOptions options;
   return solidus::cli::run_tool(
       argc, argv,

@@ -10,6 +10,7 @@
 #include "seeding/seed_stage.hpp"
 
 int main(int argc, char** argv) {
+  solidus::cli::wait_passively_unless_told(argv);
   using solidus::seeding::SeedStageOptions;
   SeedStageOptions o;
   double threshold_C = 0.0, temperature_C = 0.0;

@@ -6,6 +6,7 @@
 #include "sph/sph_stage.hpp"
 
 int main(int argc, char** argv) {
+  solidus::cli::wait_passively_unless_told(argv);
   solidus::sph::SphOptions options;
   return solidus::cli::run_tool(
       argc, argv,
