@@ -61,6 +61,17 @@ void check_resumed_options(const std::string& stored, const std::string& current
 // A point option "x,y,z" (or "x y z") in metres; InputError naming `option` otherwise.
 Eigen::Vector3d parse_point(const std::string& text, const std::string& option);
 
+// Virtual thermocouples, --probe NAME:x,y,z (the heat and SPH stages).
+// Parses "name:x,y,z" (m); InputError naming `option`, also for a name check_probe_name refuses.
+std::pair<std::string, Eigen::Vector3d> parse_probe(const std::string& text, const std::string& option);
+
+// A probe name becomes a column of the probe series (an HDF5 dataset name beside "time" and
+// "control", or "step" in the SPH stage's run series): InputError naming `option` unless it is of [A-Za-z0-9_.-]+ and not one of those.
+void check_probe_name(const std::string& name, const std::string& option);
+// check_probe_name for each, and no name twice.
+void check_probe_names(const std::vector<std::pair<std::string, Eigen::Vector3d>>& probes, const std::string& option);
+
+
 // CLI11 validators for common physical options; each refuses inf and nan.
 CLI::Validator positive();      // finite, > 0
 CLI::Validator non_negative();  // finite, >= 0

@@ -55,33 +55,4 @@ Probe locate_probe(const mesh::TetMesh& mesh, const std::string& name, const Eig
   return p;
 }
 
-std::pair<std::string, Eigen::Vector3d> parse_probe(const std::string& text, const std::string& option) {
-  const auto colon = text.find(':');
-  if (colon == std::string::npos || colon == 0)
-    throw InputError(option + ": '" + text + "' is not NAME:x,y,z (metres)");
-  const std::string name = text.substr(0, colon);
-  check_probe_name(name, option);
-  return {name, cli::parse_point(text.substr(colon + 1), option)};
-}
-
-void check_probe_name(const std::string& name, const std::string& option) {
-  const bool plain = !name.empty() && name != "." && name != ".." &&
-                     std::all_of(name.begin(), name.end(), [](unsigned char c) {
-                       return std::isalnum(c) || c == '_' || c == '.' || c == '-';
-                     });
-  if (!plain)
-    throw InputError(option + ": probe name '" + name + "' must be letters, digits, '_', '.' or '-'");
-  if (name == "time" || name == "control")
-    throw InputError(option + ": probe name '" + name + "' is taken (the probe series' '" + name + "' column)");
-}
-
-void check_probe_names(const std::vector<std::pair<std::string, Eigen::Vector3d>>& probes, const std::string& option) {
-  for (std::size_t i = 0; i < probes.size(); ++i) {
-    check_probe_name(probes[i].first, option);
-    for (std::size_t j = 0; j < i; ++j)
-      if (probes[j].first == probes[i].first)
-        throw InputError(option + ": probe name '" + probes[i].first + "' is given twice");
-  }
-}
-
 }  // namespace solidus::fem

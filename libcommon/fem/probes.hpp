@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/tool.hpp"
 #include "mesh/tet_mesh.hpp"
 
 namespace solidus::fem {
@@ -26,13 +27,8 @@ struct Probe {
 Probe locate_probe(const mesh::TetMesh& mesh, const std::string& name, const Eigen::Vector3d& position,
                    double tolerance, const std::string& option = "--probe");
 
-// Parses "name:x,y,z" (m); InputError naming `option`, also for a name check_probe_name refuses.
-std::pair<std::string, Eigen::Vector3d> parse_probe(const std::string& text, const std::string& option);
-
-// A probe name becomes a column of the probe series (an HDF5 dataset name beside "time" and
-// "control"): InputError naming `option` unless it is of [A-Za-z0-9_.-]+ and not one of those.
-void check_probe_name(const std::string& name, const std::string& option);
-// check_probe_name for each, and no name twice.
-void check_probe_names(const std::vector<std::pair<std::string, Eigen::Vector3d>>& probes, const std::string& option);
+using cli::parse_probe;
+using cli::check_probe_name;
+using cli::check_probe_names;
 
 }  // namespace solidus::fem

@@ -505,3 +505,28 @@ HeatSummary FlowSolver::heat_summary() const {
 }
 
 }  // namespace solidus::sph
+
+namespace solidus::sph {
+
+double FlowSolver::probe_temperature(const std::array<double, 3>& x) const {
+  const int dim = s_.terms.dim;
+  const double h = s_.terms.h;
+  auto weighted = [&](auto kernel) {
+    const double reach2 = 4.0 * h * h;
+    double sum_w = 0.0, sum_wt = 0.0;
+    for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
+      const double dx = p_.x[i] - x[0], dy = p_.y[i] - x[1], dz = dim == 3 ? p_.z[i] - x[2] : 0.0;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= reach2) continue;
+      const double w = p_.mass[i] / p_.rho[i] * double(kernel.value(float(std::sqrt(r2))));
+      sum_w += w;
+      sum_wt += w * p_.temperature[i];
+    }
+    return sum_w > 0.0 ? sum_wt / sum_w : std::numeric_limits<double>::quiet_NaN();
+  };
+  const bool wendland = s_.terms.kernel == KernelType::wendland_c2;
+  if (dim == 2) return wendland ? weighted(WendlandC2<2>(h)) : weighted(CubicSpline<2>(h));
+  return wendland ? weighted(WendlandC2<3>(h)) : weighted(CubicSpline<3>(h));
+}
+
+}  // namespace solidus::sph

@@ -142,6 +142,9 @@ class FlowSolver {
   const SolverSettings& settings() const { return s_; }
   StateSummary summary() const;
   HeatSummary heat_summary() const;  // heat on only
+  /// A virtual thermocouple at `x`: the Shepard interpolation sum V_j T_j W / sum V_j W (V = m/rho)
+  /// over every particle within the kernel's support, with the run's kernel; NaN where none is.
+  double probe_temperature(const std::array<double, 3>& x) const;
   /// Checks the state as it is (the initial state, before the first step).
   std::optional<BlowUp> check() const;
 

@@ -114,6 +114,10 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
   app.add_option("--thermal-dt-factor", o.thermal_dt_factor,
                  "C of the thermal time-step limit dt <= C rho c_p h^2/k [1], c_p = dH/dT (latent heat included)")
       ->check(cli::positive())->capture_default_str()->group(ht);
+  app.add_option("--probe", o.probes,
+                 "Virtual thermocouple \"NAME:x,y,z\" [m]: the kernel-interpolated temperature there, a column "
+                 "probe_NAME [K] of the run series (NaN where no particle reaches); repeatable")
+      ->group(ht);
   app.add_option("--flow", o.flow,
                  "Solve the flow [bool]; false: heat alone, every particle held where it is (needs --material)")
       ->capture_default_str()->group(ht);

@@ -167,7 +167,19 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     writer = std::make_unique<io::CheckpointWriter>(o.output, header);
   }
   const bool heat = setup.settings.heat.on(), phase = setup.settings.phase.on;
-  if (series.names.empty()) add_run_columns(series, dimension, heat, phase);
+  std::vector<std::array<double, 3>> probes;
+  if (!o.probes.empty() && !heat) throw InputError("--probe: reads temperatures, which need --material FILE");
+  std::vector<std::pair<std::string, Eigen::Vector3d>> named;
+  for (const auto& text : o.probes) named.push_back(cli::parse_probe(text, "--probe"));
+  cli::check_probe_names(named, "--probe");
+  for (const auto& [name, x] : named) {
+    if (dimension == 2 && x[2] != 0.0) throw InputError("--probe: '" + name + "' has z != 0 in a 2D run (the x-y plane)");
+    probes.push_back({x[0], x[1], x[2]});
+  }
+  if (series.names.empty()) {
+    add_run_columns(series, dimension, heat, phase);
+    for (const auto& [name, x] : named) series.add_column("probe_" + name, "K");
+  }
 
   const PairLoopBuild settings_build = setup.settings.terms.build;
   // The particles of --input set the domain's cells and the initial state: what they cannot
@@ -209,6 +221,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
       row.insert(row.end(), {t.min_temperature, t.max_temperature, t.total_enthalpy, t.liquid_fraction, t.mushy_volume,
                              t.wall_heat});
       if (phase) row.insert(row.end(), {r.heat_only ? 1.0 : 0.0, t.solid_fraction, t.void_volume});
+      for (const auto& x : probes) row.push_back(solver.probe_temperature(x));
     }
     series.add_row(row);
   };

@@ -300,3 +300,30 @@ TEST(SphHeat, FixedWallsKeepTheirTemperatureAndConductingWallsConserveTheTotal) 
     }
   }
 }
+
+// --probe: a virtual thermocouple reads the kernel-interpolated temperature into the run series:
+// at the interface of the two bodies the erf solution's mean, inside a body far from it (6 spreads
+// away) that body's temperature, and NaN outside every particle's reach.
+TEST(SphHeat, ProbesReadTheInterfaceAndTheBodies) {
+  solidus::test::TempDir dir;
+  const double k = 300.0, alpha = k / (rho * cp);
+  const auto material = write_material(dir / "liquid.csv", k, k);
+  const int half = 40, height = 20;
+  SphOptions o = two_blocks(material, half, height, dir / "probes.h5");
+  o.flow = false;
+  o.end_time = std::pow(3.0 * dp, 2) / alpha;
+  auto s = [](double v) { return std::to_string(v); };
+  o.probes = {"interface:" + s(half * dp) + "," + s(0.5 * height * dp) + ",0",
+              "hot:" + s(4 * dp) + "," + s(0.5 * height * dp) + ",0", "air:1,1,0"};
+  run_sph(o, sphtest::quiet_context());
+  io::CheckpointReader r(o.output, {io::Stage::sph});
+  const auto series = r.read_series("run");
+  const double t1 = 1580.0 + kelvin, t2 = 1520.0 + kelvin;
+  const double at_interface = series.column("probe_interface").back(), hot = series.column("probe_hot").back();
+  std::printf("[ figure ] probes: interface %.4f K (erf: %.4f), hot body %.6f K (%.6f), air %g\n", at_interface,
+              0.5 * (t1 + t2), hot, t1, series.column("probe_air").back());
+  EXPECT_NEAR(at_interface, 0.5 * (t1 + t2), 0.01 * (t1 - t2));
+  EXPECT_NEAR(hot, t1, 1e-6 * (t1 - t2));
+  EXPECT_TRUE(std::isnan(series.column("probe_air").back()));
+  EXPECT_EQ(series.units[std::size_t(std::find(series.names.begin(), series.names.end(), "probe_hot") - series.names.begin())], "K");
+}
