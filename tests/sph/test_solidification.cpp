@@ -225,3 +225,47 @@ TEST(SphSolidification, ResumeAcrossTheRegimeSwitchIsBitwise) {
   EXPECT_EQ(solidus::test::h5diff(o.output, resumed.output, "/data", &out), 0) << out;
   EXPECT_EQ(solidus::test::h5diff(o.output, resumed.output, "/series", &out), 0) << out;
 }
+
+// #20: a 1 K mushy range on a mould of about eight times its conductivity runs at the defaults:
+// liquid steel of the Stefan example (cases/materials/stefan-steel.csv, k 30 W/(m K), 1 K mushy
+// range) at 1500 C in a copper tank (k 240 W/(m K)) at 20 C, flow and solidification on, 0.02 s.
+// It must finish without the guard stopping it, conserve the enthalpy of steel and copper together
+// (nothing leaves the tank's outside), keep every temperature within the initial ones (the
+// maximum principle of conduction) and freeze steel at the contact.
+TEST(SphSolidification, OneKelvinMushyRangeOnCopperRunsAtTheDefaults) {
+  solidus::test::TempDir dir;
+  std::ofstream(dir / "copper.csv") << "name = copper\nsolidus [degC] = 1083\nliquidus [degC] = 1085\n"
+                                       "latent_heat [J/kg] = 205000\n"
+                                       "T [degC], k [W/(m*K)], cp [J/(kg*K)], rho [kg/m^3]\n"
+                                       "20, 240, 385, 8900\n1000, 240, 385, 8900\n";
+  SphOptions o;
+  o.dimension = 2;
+  o.dp = 2.5e-4;
+  o.fluid_blocks = {"0 0 0.004 0.003"};
+  o.boundary_tanks = {"0 0 0.004 0.004"};
+  o.temperature_C = 20.0;
+  o.block_temperatures_C = {1500.0};
+  o.material = SOLIDUS_STEFAN_FILE;
+  o.liquid_viscosity = 7e-7;  // the example material has no mu column: liquid steel's 5 mPa s / 7000 kg/m^3
+  o.wall_material = dir / "copper.csv";
+  o.end_time = 0.02;
+  o.snapshot_interval = 0.01;
+  o.output = dir / "copper.h5";
+  o.threads = 2;
+  const auto summary = run_sph(o, sphtest::quiet_context());
+  io::CheckpointReader r(o.output, {io::Stage::sph});
+  const auto series = r.read_series("run");
+  const auto& total = series.column("total_enthalpy");
+  const double drift = total.back() - total.front(), exchanged = series.column("wall_heat").back();
+  std::printf("[ figure ] 1 K mushy range on copper: %lld steps to %.3f s, solid fraction %.3f, enthalpy drift %.3e J/m "
+              "of %.3e J/m exchanged, T %.2f-%.2f C\n",
+              static_cast<long long>(summary.steps), series.column("time").back(), series.column("solid_fraction").back(),
+              drift, exchanged, series.column("min_temperature").back() - kelvin,
+              series.column("max_temperature").back() - kelvin);
+  EXPECT_GE(r.steps().back().time, o.end_time);  // ran to the end: no guard stopped it
+  EXPECT_LT(std::abs(drift), 1e-6 * exchanged);
+  EXPECT_GT(exchanged, 0.0);
+  for (const double t : series.column("max_temperature")) EXPECT_LE(t, 1500.0 + kelvin + 1e-6);
+  for (const double t : series.column("min_temperature")) EXPECT_GE(t, 20.0 + kelvin - 1e-6);
+  EXPECT_GT(series.column("solid_fraction").back(), 0.1);
+}
