@@ -7,6 +7,7 @@
 #   make -f pipelines/charts.mk dam-break-pysph  # the 2D dam break by solidus-sph and PySPH, same particles
 #   make -f pipelines/charts.mk dam-break-sensitivity  # a/40 with alpha, c0, h, kernel, integrator, diffusion varied
 #   make -f pipelines/charts.mk dam-break-openfoam  # the 2D dam break by interFoam (volume of fluid), 3 grids, 2 wall conditions
+#   make -f pipelines/charts.mk sph-studies  # the SPH criteria not met, as studies (tests/sph DISABLED_*): runs/sph-studies.log
 #   make -f pipelines/charts.mk stefan     # two-phase Stefan by solidus-sph and solidus-heat: front error against wall time
 #   make -j2 -f pipelines/charts.mk contact-conduction  # accuracy against cost, SPH and FEM, two C45 blocks in contact
 #   make -j2 -f pipelines/charts.mk transient-cylinder  # accuracy against cost, FEM, the cooling cylinder (Bi = 1)
@@ -99,6 +100,16 @@ dam-break-openfoam: $(FIG)/dam_break_openfoam.png
 $(FIG)/dam_break_openfoam.png: $(STUDIES)/dam_break_openfoam.py $(STUDIES)/interfoam.py $(DAM_READERS) \
                                $(FIG)/dam_break_front.png
 	$(STUDY).dam_break_openfoam --out $(RUNS)/openfoam --figures $(FIG) --cells $(OPENFOAM_CELLS)
+
+# The verification studies written as gtest cases (DISABLED_* in tests/sph/: criteria the model
+# misses, not registered in ctest): their output, pass or fail, is the study's record.
+.PHONY: sph-studies
+sph-studies: $(RUNS)/sph-studies.log
+$(RUNS)/sph-studies.log: $(TOP)/build/tests/sph/test_sph
+	mkdir -p $(dir $@)
+	-OMP_WAIT_POLICY=passive $< --gtest_also_run_disabled_tests --gtest_filter='*DISABLED_*' > $@.tmp 2>&1
+	mv $@.tmp $@
+	@grep -E '^\[ *(PASSED|FAILED) *\]' $@ || true
 
 stefan: $(FIG)/stefan-accuracy.png
 $(FIG)/stefan-accuracy.png: $(addprefix $(STUDIES)/,__init__.py stefan_accuracy.py checkpoint_input.py) \

@@ -27,7 +27,9 @@ target_compile_definitions(test_sph PRIVATE SOLIDUS_SPH_EXE="$<TARGET_FILE:solid
 add_dependencies(test_sph solidus-sph)
 # Passive OpenMP waiting: on a machine shared by several builds, spinning threads at the
 # step loop's barriers cost 10x (measured); results do not depend on it.
-gtest_discover_tests(test_sph PROPERTIES LABELS sph ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# The DISABLED_ ones are verification studies of criteria the model misses (they report their
+# figure and would fail): not ctest tests, run by `make -f pipelines/charts.mk sph-studies`.
+gtest_discover_tests(test_sph TEST_FILTER "-*DISABLED_*" PROPERTIES LABELS sph ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 if(SOLIDUS_BUILD_BENCHMARKS)
   add_executable(bench_sph bench_sph.cpp)
