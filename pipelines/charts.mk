@@ -8,6 +8,7 @@
 #   make -f pipelines/charts.mk dam-break-sensitivity  # a/40 with alpha, c0, h, kernel, integrator, diffusion varied
 #   make -f pipelines/charts.mk dam-break-openfoam  # the 2D dam break by interFoam (volume of fluid), 3 grids, 2 wall conditions
 #   make -f pipelines/charts.mk sph-studies  # the SPH criteria not met, as studies (tests/sph DISABLED_*): runs/sph-studies.log
+#   make -f pipelines/charts.mk heat-only  # model reduction: heat-only stepping at rest, steps saved against temperature error
 #   make -f pipelines/charts.mk stefan     # two-phase Stefan by solidus-sph and solidus-heat: front error against wall time
 #   make -j2 -f pipelines/charts.mk contact-conduction  # accuracy against cost, SPH and FEM, two C45 blocks in contact
 #   make -j2 -f pipelines/charts.mk transient-cylinder  # accuracy against cost, FEM, the cooling cylinder (Bi = 1)
@@ -48,9 +49,9 @@ DAM_READERS := $(addprefix $(STUDIES)/,__init__.py checkpoint_input.py study_opt
 DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
 .PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-        contact-conduction transient-cylinder stability-map charts-smoke stefan
+        contact-conduction transient-cylinder stability-map charts-smoke stefan heat-only
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-     contact-conduction transient-cylinder stability-map stefan
+     contact-conduction transient-cylinder stability-map stefan heat-only
 charts-smoke: contact-conduction transient-cylinder stability-map
 # The pictures (pipelines/pictures.mk: ParaView renders of the checkpoints) join `all` where
 # pvbatch is installed (pipelines/setup-debian.sh --paraview); `make pictures` says so where not.
@@ -110,6 +111,11 @@ $(RUNS)/sph-studies.log: $(TOP)/build/tests/sph/test_sph
 	-OMP_WAIT_POLICY=passive $< --gtest_also_run_disabled_tests --gtest_filter='*DISABLED_*' > $@.tmp 2>&1
 	mv $@.tmp $@
 	@grep -E '^\[ *(PASSED|FAILED) *\]' $@ || true
+
+heat-only: $(FIG)/heat_only_reduction.png
+$(FIG)/heat_only_reduction.png: $(addprefix $(STUDIES)/,__init__.py heat_only_reduction.py checkpoint_input.py study_options.py) \
+                                $(addprefix $(TOP)/cases/settling-tank/,settling-tank.ini liquid.csv) $(BIN)/solidus-sph/solidus-sph
+	$(STUDY).heat_only_reduction --tool $(BIN)/solidus-sph/solidus-sph --out $(RUNS)/heat-only --figures $(FIG)
 
 stefan: $(FIG)/stefan-accuracy.png
 $(FIG)/stefan-accuracy.png: $(addprefix $(STUDIES)/,__init__.py stefan_accuracy.py checkpoint_input.py) \
