@@ -9,19 +9,17 @@ physics at the snapshots, over the temperature span).
 import csv
 import os
 
+from . import case_file
 from .checkpoint_input import fail, open_checkpoint, pyplot, run_tool, save_chart, write_table
 from .study_options import study_arguments
-
-TOP = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
-CASE = os.path.join(TOP, "cases", "settling-tank")
 SPEEDS = [1e-3, 3e-4, 1e-4, 3e-5, 1e-5]  # m/s; 0 is full physics
 
 
 def run(tool, out, speed):
     """The run at rest speed `speed` (0: full physics): its checkpoint and its timing row."""
     name = os.path.join(out, f"rest-{speed:g}")
-    command = [tool, "-q", "--config", os.path.join(CASE, "settling-tank.ini"), "--material",
-               os.path.join(CASE, "liquid.csv"), "--rest-speed", f"{speed:g}", "--output", name + ".h5",
+    command = [tool, "-q", "--config", case_file("settling-tank", "settling-tank.ini"), "--material",
+               case_file("settling-tank", "liquid.csv"), "--rest-speed", f"{speed:g}", "--output", name + ".h5",
                "--timing", name + ".csv"]
     if not (os.path.exists(name + ".h5") and os.path.exists(name + ".csv")):
         run_tool(command)
