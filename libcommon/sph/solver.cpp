@@ -149,7 +149,7 @@ void FlowSolver::fill_heat_view() {
     const std::uint32_t m = cells_.order[k];
     const double t = p_.temperature[m];
     view_.temperature[k] = float(t - t_min);
-    view_.conductivity[k] = conducts(m) ? float(material_of(m).table->conductivity(t)) : 0.0f;
+    view_.conductivity[k] = conducts(m) ? float(s_.heat.conduction_factor * material_of(m).table->conductivity(t)) : 0.0f;
   }
 }
 
@@ -164,7 +164,7 @@ double FlowSolver::thermal_limit(std::size_t* at) const {
     for (std::size_t i = 0; i < n; ++i) {
       if (!conducts(i)) continue;
       const ThermalMaterial& mat = material_of(i);
-      const double t = p_.temperature[i], k = mat.table->conductivity(t);
+      const double t = p_.temperature[i], k = s_.heat.conduction_factor * mat.table->conductivity(t);
       if (k > 0.0) mine.take(ch2 * p_.rho[i] * mat.enthalpy->heat_capacity(t) / k, i);
     }
 #pragma omp critical
@@ -527,6 +527,29 @@ double FlowSolver::probe_temperature(const std::array<double, 3>& x) const {
   const bool wendland = s_.terms.kernel == KernelType::wendland_c2;
   if (dim == 2) return wendland ? weighted(WendlandC2<2>(h)) : weighted(CubicSpline<2>(h));
   return wendland ? weighted(WendlandC2<3>(h)) : weighted(CubicSpline<3>(h));
+}
+
+}  // namespace solidus::sph
+
+namespace solidus::sph {
+
+double lattice_conduction_moment(int dim, KernelType kernel, double h, double dp) {
+  const double eta2 = 0.01 * h * h, volume = std::pow(dp, dim);
+  const int reach = int(std::ceil(2.0 * h / dp));
+  auto moment = [&](auto w) {
+    double sum = 0.0;
+    for (int a = -reach; a <= reach; ++a)
+      for (int b = -reach; b <= reach; ++b)
+        for (int c = dim == 3 ? -reach : 0; c <= (dim == 3 ? reach : 0); ++c) {
+          const double r2 = dp * dp * double(a * a + b * b + c * c);
+          if (r2 == 0.0 || r2 >= 4.0 * h * h) continue;
+          sum += volume * double(w.gradient_factor(float(std::sqrt(r2)))) * r2 * r2 / (r2 + eta2);
+        }
+    return -sum / double(dim);
+  };
+  const bool wendland = kernel == KernelType::wendland_c2;
+  if (dim == 2) return wendland ? moment(WendlandC2<2>(h)) : moment(CubicSpline<2>(h));
+  return wendland ? moment(WendlandC2<3>(h)) : moment(CubicSpline<3>(h));
 }
 
 }  // namespace solidus::sph

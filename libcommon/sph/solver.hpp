@@ -50,6 +50,10 @@ struct HeatSettings {
   ThermalMaterial fluid, wall;  // wall: the fluid's unless another is given
   WallThermal walls = WallThermal::conducting;
   double dt_factor = 0.1;  // C of the thermal limit dt <= C rho c h^2/k (time_stepping.hpp)
+  // Multiplies every conductivity in Eq. 8 (and the thermal limit): 1 / lattice_conduction_moment
+  // of the particles' lattice makes the discrete operator exact for a quadratic temperature on
+  // it, where Eq. 8 alone conducts 3.7 % too little at h = 1.3 dp in 2D (1 = Eq. 8 as it is).
+  double conduction_factor = 1.0;
   bool on() const { return fluid.enthalpy != nullptr; }
 };
 
@@ -75,6 +79,12 @@ struct SolverHistory {
   bool heat_only = false;          // RestSettings: stepping heat alone at present
   std::int64_t calm_steps = 0;     // consecutive full steps under the rest speed
 };
+
+/// Eq. 8's operator on the simple lattice of spacing dp in `dim` dimensions, applied to
+/// T = |x|^2 / 2 about a lattice point, over k dim (the exact value): 1 when the lattice sum
+/// equals the integral. -(1/dim) sum_j V F_ij r^4 / (r^2 + eta^2), V = dp^dim, F = W'/r of `kernel`
+/// at h. 0.963 for the Wendland kernel at h = 1.3 dp in 2D, 0.985 at 1.5 dp.
+double lattice_conduction_moment(int dim, KernelType kernel, double h, double dp);
 
 struct SolverSettings {
   FlowTermsConfig terms;                   // dimension, kernel, h, viscosity, density diffusion

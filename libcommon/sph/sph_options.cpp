@@ -114,6 +114,11 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
   app.add_option("--thermal-dt-factor", o.thermal_dt_factor,
                  "C of the thermal time-step limit dt <= C rho c_p h^2/k [1], c_p = dH/dT (latent heat included)")
       ->check(cli::positive())->capture_default_str()->group(ht);
+  app.add_option("--conduction-correction", o.conduction_correction,
+                 "Scale Eq. 8 by the inverse of its moment on the particles' simple lattice, so that it conducts "
+                 "exactly on it (Eq. 8 alone: 3.7 % too little at h = 1.3 dp in 2D) [bool]; a seed input's lattice "
+                 "spacing from its particles' median volume")
+      ->capture_default_str()->group(ht);
   app.add_option("--probe", o.probes,
                  "Virtual thermocouple \"NAME:x,y,z\" [m]: the kernel-interpolated temperature there, a column "
                  "probe_NAME [K] of the run series (NaN where no particle reaches); repeatable")

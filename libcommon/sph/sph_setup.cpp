@@ -177,6 +177,7 @@ void set_up_heat(const SphOptions& o, SphSetup& s, bool from_scene) {
                                                      {o.wall_thermal != d.wall_thermal, "--wall-thermal"},
                                                      {o.enthalpy_model != d.enthalpy_model, "--enthalpy-model"},
                                                      {o.thermal_dt_factor != d.thermal_dt_factor, "--thermal-dt-factor"},
+                                                     {o.conduction_correction != d.conduction_correction, "--conduction-correction"},
                                                      {o.liquid_viscosity != d.liquid_viscosity, "--liquid-viscosity"},
                                                      {o.solid_viscosity != d.solid_viscosity, "--solid-viscosity"},
                                                      {o.rigid_solid_fraction != d.rigid_solid_fraction, "--rigid-solid-fraction"},
@@ -190,6 +191,19 @@ void set_up_heat(const SphOptions& o, SphSetup& s, bool from_scene) {
   heat.fluid = thermal_material(o.material, model, "--material");
   heat.wall = o.wall_material.empty() ? heat.fluid : thermal_material(o.wall_material, model, "--wall-material");
   ParticleArrays& p = s.particles;
+  if (o.conduction_correction) {
+    // The lattice's spacing: the scene's, or a seed input's from its fluid's median volume m/rho.
+    double dp = o.dp;
+    if (!from_scene) {
+      std::vector<double> volumes;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == Kind::fluid) volumes.push_back(p.mass[i] / p.rho[i]);
+      std::nth_element(volumes.begin(), volumes.begin() + std::ptrdiff_t(volumes.size() / 2), volumes.end());
+      dp = std::pow(volumes[volumes.size() / 2], 1.0 / s.settings.terms.dim);
+    }
+    heat.conduction_factor = 1.0 / lattice_conduction_moment(s.settings.terms.dim, s.settings.terms.kernel,
+                                                             s.settings.terms.h, dp);
+  }
   for (std::size_t i = 0; i < p.size(); ++i)
     p.enthalpy[i] = (p.kind[i] == Kind::fluid ? heat.fluid : heat.wall).enthalpy->enthalpy(p.temperature[i]);
   set_up_solidification(o, s, from_scene);

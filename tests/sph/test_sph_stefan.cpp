@@ -5,12 +5,11 @@
 // elsewhere. The front at 10 s is where T rises through 1450 C along the particles' middle row,
 // interpolated linearly, against Neumann's s(10 s) = 5.8317 mm.
 //
-// Issue #20 asks for the front within 2 % at the default resolution. That is NOT met at a
-// resolution a test can afford (docs/verification/stefan.md): at dp = 0.125 mm (the default
-// chosen here, h = 1.3 dp, 6 400 particles, 13 s) the front lags by 2.9 %. So the test asserts
-// what holds, and could fail: from dp = 0.25 to 0.125 mm the front error and the profile error
-// at the reference's tabulated points both fall; the figures are printed for the report. The
-// criterion itself is a study (make -f pipelines/charts.mk stefan), not a test.
+// Issue #20 asks for the front within 2 % at the default resolution: met at dp = 0.125 mm (the
+// default chosen here, h = 1.3 dp, 6 520 particles) with Eq. 8 scaled by its lattice moment
+// (--conduction-correction, the default: -1.50 %); Eq. 8 alone lags by 2.87 %
+// (docs/verification/stefan.md). The test also asserts that from dp = 0.25 to 0.125 mm the front
+// error and the profile error at the reference's tabulated points both fall.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -96,7 +95,7 @@ StefanRun run_strip(const solidus::test::TempDir& dir, double dp) {
 
 }  // namespace
 
-TEST(SphStefan, FrontAndProfileErrorsFallWithRefinementTowardsNeumann) {
+TEST(SphStefan, FrontWithinTwoPercentAtTheDefaultResolutionAndErrorsFallWithRefinement) {
   solidus::test::TempDir dir;
   double previous_front = 0.0, previous_profile = 0.0;
   for (const double dp : {0.25e-3, 0.125e-3}) {
@@ -114,6 +113,7 @@ TEST(SphStefan, FrontAndProfileErrorsFallWithRefinementTowardsNeumann) {
       EXPECT_LT(std::fabs(error), previous_front);
       EXPECT_LT(r.worst_profile_K, previous_profile);
     }
+    if (dp == 0.125e-3) EXPECT_LT(std::fabs(error), 0.02);  // #20's criterion, at the default resolution
     previous_front = std::fabs(error);
     previous_profile = r.worst_profile_K;
   }
