@@ -16,6 +16,7 @@
 #include <random>
 
 #include "sph/flow_rates.hpp"
+#include "sph/solver.hpp"
 
 using namespace solidus::sph;
 
@@ -293,3 +294,43 @@ TEST(SphConduction, OnePassEqualsTwoPasses) {
 }
 
 }  // namespace
+
+// The lattice correction (--conduction-correction): Eq. 8 with every conductivity scaled by
+// 1 / lattice_conduction_moment gives the exact Laplacian of a quadratic temperature at a lattice
+// particle whose support is whole: dH/dt = k a / rho for T = a x^2 / 2 (also along a diagonal,
+// T = a (x + y)^2 / 4), in 2D and 3D, at h = 1.3 and 1.5 dp. Uncorrected it falls short by the
+// moment (3.7 % at 1.3 dp in 2D). Checked on every build of the pair loop.
+TEST(SphConduction, LatticeCorrectionMakesTheLaplacianOfAQuadraticExact) {
+  for (const int dim : {2, 3})
+    for (const double h_factor : {1.3, 1.5}) {
+      const double dp = 1e-3, h = h_factor * dp, k = 30.0, rho = 7000.0, a = 1e6;  // K/m^2
+      const double moment = lattice_conduction_moment(dim, KernelType::wendland_c2, h, dp);
+      for (const bool diagonal : {false, true}) {
+        SCOPED_TRACE(testing::Message() << dim << "D, h = " << h_factor << " dp, " << (diagonal ? "diagonal" : "along x"));
+        Conductor c;
+        c.dim = dim, c.h = h;
+        const int n = 4;  // lattice points each side of the centre: 2h = 3 dp < 4 dp
+        for (int i = -n; i <= n; ++i)
+          for (int j = -n; j <= n; ++j)
+            for (int l = dim == 3 ? -n : 0; l <= (dim == 3 ? n : 0); ++l) {
+              const double x = i * dp, y = j * dp, z = l * dp, s = diagonal ? (x + y) / std::sqrt(2.0) : x;
+              c.add(x, y, z, 1500.0 + 0.5 * a * s * s, k / moment, rho, rho * std::pow(dp, dim));
+            }
+        c.domain.lo = {-(n + 1) * dp, -(n + 1) * dp, dim == 3 ? -(n + 1) * dp : 0.0};
+        c.domain.hi = {(n + 1) * dp, (n + 1) * dp, dim == 3 ? (n + 1) * dp : 0.0};
+        const CellList cells = c.cells();
+        PairView v;
+        c.fill(cells, v);
+        HeatRates heat;
+        for (const PairLoopBuild b : supported_builds()) {
+          compute_heat_rates(c.config(b), cells, v, heat);
+          // The centre particle (index of (0, 0, 0) in insertion order), in cell order.
+          const std::size_t centre = c.size() / 2;
+          const auto q = std::size_t(std::find(cells.order.begin(), cells.order.end(), std::uint32_t(centre)) - cells.order.begin());
+          const double exact = k * a / rho;
+          EXPECT_NEAR(double(heat.dh_dt[q]) / exact, 1.0, 2e-4) << to_string(b);
+          EXPECT_GT(std::abs(moment - 1.0), 0.005);  // the correction does something here (0.9 % at least)
+        }
+      }
+    }
+}
