@@ -11,8 +11,10 @@
 #   make -j2 -f pipelines/charts.mk contact-conduction  # accuracy against cost, SPH and FEM, two C45 blocks in contact
 #   make -j2 -f pipelines/charts.mk transient-cylinder  # accuracy against cost, FEM, the cooling cylinder (Bi = 1)
 #   make -j2 -f pipelines/charts.mk stability-map  # the SPH flow's stability map (2D hydrostatic tank, CFL x h/dp x dp)
+#   make -j2 -f pipelines/charts.mk solidification-stability  # SPH solidification's map: solid viscosity x CFL x integrator
+#                                                  # (the closed box of freezing alloy, 42 runs)
 #   make -f pipelines/charts.mk pictures  # the ParaView pictures (pipelines/pictures.mk), part of all where pvbatch is installed
-#   make -j2 -f pipelines/charts.mk SMALL=1 charts-smoke  # both of them reduced (a few points, a short tank run), in
+#   make -j2 -f pipelines/charts.mk SMALL=1 charts-smoke  # all four reduced (a few points, a short tank run), in
 #                                                  # runs/small/figures, not docs/figures (the test Pipeline.ChartsSmoke)
 #
 # The dam-break sweep runs five resolutions (a/20 ... a/120: about 3 min in all on one core of a
@@ -24,6 +26,8 @@
 # chart 32 FEM points (pipelines/transient-cylinder.mk, about 2 min on both cores), the stability map 48
 # tank runs (pipelines/hydrostatic-tank.mk), each point a file made by that pipeline, so -j2 runs two at a time and an
 # interrupted sweep continues.
+# The solidification map runs 42 points of the closed box (pipelines/solidification-box.mk; about
+# 4 min on both cores, most of it the symplectic runs at nu_s = 0.1 m^2/s, 30 s each).
 # The Stefan sweep runs 15 FE and 7 SPH cases (about 6 min on one core, most of it the SPH run at dp = 0.0625 mm).
 include $(dir $(lastword $(MAKEFILE_LIST)))conventions.mk
 
@@ -35,6 +39,7 @@ FIG  ?= $(RUNS)/figures
 CONTACT_SWEEP := SPH_DPS="0.001 0.0005" SPH_CS="0.1 0.4" SPH_HS= FEM_SIZES="0.001 0.0005" FEM_DTS="0.2 0.05"
 CYLINDER_SWEEP := FEM_SIZES="0.001667 0.000833" FEM_DTS="0.1021 0.02552"
 TANK_SWEEP := STAB_DP=0.02 STAB_HS="1.3 2.0" STAB_DPS="0.02" STAB_CFLS="0.2 3" STAB_SYMPLECTIC_CFLS=0.6 STAB_END=0.3
+SOLID_SWEEP := SOLID_NUS=default SOLID_CFLS=0.2 SOLID_REF_CFL=0.1
 else
 RUNS ?= $(TOP)/runs
 FIG  ?= $(TOP)/docs/figures
@@ -47,10 +52,10 @@ DAM_READERS := $(addprefix $(STUDIES)/,__init__.py checkpoint_input.py study_opt
 DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
 .PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-        contact-conduction transient-cylinder stability-map charts-smoke stefan
+        contact-conduction transient-cylinder stability-map charts-smoke stefan solidification-stability
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-     contact-conduction transient-cylinder stability-map stefan
-charts-smoke: contact-conduction transient-cylinder stability-map
+     contact-conduction transient-cylinder stability-map stefan solidification-stability
+charts-smoke: contact-conduction transient-cylinder stability-map solidification-stability
 # The pictures (pipelines/pictures.mk: ParaView renders of the checkpoints) join `all` where
 # pvbatch is installed (pipelines/setup-debian.sh --paraview); `make pictures` says so where not.
 ifneq ($(shell command -v pvbatch),)
@@ -144,3 +149,10 @@ $(FIG)/sph_stability_map.png: $(RUNS)/hydrostatic-tank-2d/stability/table.csv $(
 $(RUNS)/hydrostatic-tank-2d/stability/table.csv: FORCE
 	$(MAKE) -f $(TOP)/pipelines/hydrostatic-tank.mk OUT=$(RUNS)/hydrostatic-tank-2d $(TANK_SWEEP) stability
 
+
+solidification-stability: $(FIG)/solidification_stability.png
+$(FIG)/solidification_stability.png: $(RUNS)/solidification-box/stability/table.csv $(STUDY_BASE) \
+                                     $(addprefix $(STUDIES)/,solidification_stability.py tank_stability.py material_table.py study_options.py)
+	$(STUDY).solidification_stability chart $< --figures $(FIG)
+$(RUNS)/solidification-box/stability/table.csv: FORCE
+	$(MAKE) -f $(TOP)/pipelines/solidification-box.mk OUT=$(RUNS)/solidification-box $(SOLID_SWEEP) stability
