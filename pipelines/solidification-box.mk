@@ -67,16 +67,19 @@ point_nu = $(if $(filter default,$(call setting,nu,$(1))),$(call default_nu,$(ca
 SOLID_REF_NUS := $(sort $(foreach p,$(SOLID_POINTS),$(call point_nu,$(p))))
 SOLID_REFS := $(foreach n,$(SOLID_REF_NUS),reference-nu$(n))
 
-# $(call solid-run,OUTPUT,INTEGRATOR,CFL,NU): one run of the map; a guard stop is a result.
+# $(call solid-run,OUTPUT,INTEGRATOR,CFL,NU): one run of the map; a guard stop is a result. Any
+# other failure removes the checkpoint the tool committed: make keeps it after an interrupt
+# (.SECONDARY), and the next make would take the interrupted run for a point.
 define solid-run
 @rm -f $(1).wall $(1).timing.csv
 @echo '$(SPH) --config $(INI) $(SPH_ARGS) --quiet --integrator $(2) --cfl $(3) --solid-viscosity $(4) --output $(1)'
 @start=$$(date +%s.%N); trap : INT TERM HUP; \
 nice -n 10 $(SPH) --config $(INI) $(SPH_ARGS) --quiet --integrator $(2) --cfl $(3) --solid-viscosity $(4) \
   --timing $(1).timing.csv --output $(1) \
-  || { status=$$?; [ $$status -eq 1 ] && $(INFO) $(1) | grep -q '^  status: *stopped: ' && \
-       ! $(INFO) $(1) | grep -q 'status: *stopped: interrupted' || exit $$status; \
-       echo "($(1): stopped by the blow-up guard, a point of the map)"; }; \
+  || { status=$$?; if [ $$status -eq 1 ] && $(INFO) $(1) 2> /dev/null | grep -q '^  status: *stopped: ' && \
+         ! $(INFO) $(1) | grep -q 'status: *stopped: interrupted'; then \
+         echo "($(1): stopped by the blow-up guard, a point of the map)"; \
+       else rm -f $(1) $(1).xmf; exit $$status; fi; }; \
 end=$$(date +%s.%N); awk -v a="$$start" -v b="$$end" 'BEGIN { printf "%.3f\n", b - a }' > $(1).wall
 endef
 
