@@ -53,6 +53,12 @@ AtomicOutput::AtomicOutput(fs::path target) : target_(std::move(target)) {
   interrupt_slot_ = register_temporary(temporary_);
 }
 
+AtomicOutput::AtomicOutput(fs::path target, fs::path temporary)
+    : target_(std::move(target)), temporary_(std::move(temporary)) {
+  check_output_path(target_, "");
+  interrupt_slot_ = register_temporary(temporary_);
+}
+
 AtomicOutput::AtomicOutput(AtomicOutput&& other) noexcept
     : target_(std::move(other.target_)),
       temporary_(std::move(other.temporary_)),

@@ -14,6 +14,9 @@ namespace solidus {
 class AtomicOutput {
  public:
   explicit AtomicOutput(std::filesystem::path target);
+  // The same with a temporary file of a fixed name (in the target's directory), which a later
+  // run can find: io::CheckpointWriter's ".<name>.tmp".
+  AtomicOutput(std::filesystem::path target, std::filesystem::path temporary);
   AtomicOutput(const AtomicOutput&) = delete;
   AtomicOutput& operator=(const AtomicOutput&) = delete;
   AtomicOutput(AtomicOutput&& other) noexcept;

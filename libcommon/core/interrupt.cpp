@@ -43,6 +43,9 @@ extern "C" void on_signal(int sig) {
 }  // namespace
 
 void install_interrupt_handlers() {
+  // A write past the file-size limit (ulimit -f) then fails with EFBIG, which the writer
+  // reports in one line, instead of killing the process by SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
     struct sigaction current {};
     // A shell running the tool in the background sets SIGINT to ignored: keep it so.

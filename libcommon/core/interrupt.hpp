@@ -21,6 +21,7 @@ class Interrupted : public RunError {
   using RunError::RunError;
 };
 
+// Also ignores SIGXFSZ: a write past the file-size limit fails (EFBIG) and is reported.
 void install_interrupt_handlers();
 
 // True once a signal arrived while a CooperativeInterrupt was alive.

@@ -204,16 +204,16 @@ void run_heat_stage(const HeatStageOptions& o, const cli::ToolContext& ctx) {
     out->write_series("control", sim.control_series());
     out->write_state("heat", stage_state());
     if (state_before_end) out->write_state("heat_before_end", *state_before_end);
-    else out->file().remove("/state/heat_before_end");
+    else out->remove("/state/heat_before_end");
   };
   // The resumed run's snapshot that an uninterrupted run does not have (the last of a run
   // stopped by --max-steps, off the schedule): gone once this run has gone past it, so that
   // the output equals the uninterrupted run's.
   auto drop_superseded_snapshot = [&]() {
-    if (const auto step = schedule.take_superseded(sim.step_count())) out->file().remove("/data/" + std::to_string(*step));
+    if (const auto step = schedule.take_superseded(sim.step_count())) out->remove("/data/" + std::to_string(*step));
   };
   auto drop_snapshots_beyond_state = [&]() {
-    for (const std::int64_t step : beyond_state) out->file().remove("/data/" + std::to_string(step));
+    for (const std::int64_t step : beyond_state) out->remove("/data/" + std::to_string(step));
     beyond_state.clear();
   };
   auto keep_snapshot = [&](bool scheduled) {

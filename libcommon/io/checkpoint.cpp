@@ -4,6 +4,14 @@
 #include <cmath>
 #include <fstream>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <csignal>
+
 #include "core/error.hpp"
 #include "core/sha256.hpp"
 #include "core/version.hpp"
@@ -32,6 +40,18 @@ std::vector<double> unit_dimension(const std::string& unit) {
   if (unit == "K/m") return {-1, 0, 0, 0, 1, 0, 0};
   if (unit == "K/s") return {0, 0, -1, 0, 1, 0, 0};
   return {0, 0, 0, 0, 0, 0, 0};
+}
+
+// Fault injection for tests/reliability: with SOLIDUS_KILLPOINT=N in the environment the
+// process kills itself (SIGKILL) at the N-th point it passes: before and after each write of a
+// checkpoint writer, and between the parts of a flush. No effect otherwise.
+void killpoint(const char*) {
+  static const long target = [] {
+    const char* v = std::getenv("SOLIDUS_KILLPOINT");
+    return v ? std::atol(v) : 0L;
+  }();
+  static long passed = 0;
+  if (target > 0 && ++passed == target) ::raise(SIGKILL);
 }
 
 std::string step_path(std::int64_t step) { return "/data/" + std::to_string(step); }
@@ -176,8 +196,48 @@ const std::vector<double>& Series::column(const std::string& name) const {
 CheckpointWriter::CheckpointWriter(AtomicOutput output, std::unique_ptr<h5::File> file)
     : output_(std::move(output)), file_(std::move(file)) {}
 
+fs::path CheckpointWriter::partial_path(const fs::path& target) { return target.string() + ".partial"; }
+
+fs::path CheckpointWriter::temporary_path(const fs::path& target) {
+  std::string name(".");  // built piecewise: GCC 12 warns falsely (-Wrestrict) on "." + std::string
+  name += target.filename().string();
+  name += ".tmp";
+  return target.parent_path() / name;
+}
+
+// The temporary file of an earlier run to the same target is left over from a run that was
+// killed: it is never the resumable copy (that is the .partial), so it goes, unless a live run
+// holds it (libhdf5 keeps an flock on a file it has open for writing).
+AtomicOutput CheckpointWriter::claim(const fs::path& target, bool resuming_its_partial) {
+  check_output_path(target, "");
+  const fs::path tmp = temporary_path(target);
+  if (const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC); fd >= 0) {
+    const bool busy = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+    ::close(fd);
+    if (busy)
+      throw InputError(target.string() + ": another run is writing it now (" + tmp.string() +
+                       " is locked); wait for it to end or choose another output");
+    std::error_code ec;
+    fs::remove(tmp, ec);
+  }
+  const fs::path partial = partial_path(target);
+  if (!resuming_its_partial && fs::exists(partial)) {
+    std::string what = "a run that did not finish";
+    try {
+      const CheckpointReader r(partial);
+      const auto steps = r.steps();
+      if (!steps.empty()) what += " (snapshots up to step " + std::to_string(steps.back().step) + ")";
+    } catch (const InputError&) {
+    }
+    std::fprintf(stderr, "note: %s, left by %s, is replaced by this run once it writes its first snapshot "
+                         "(--resume %s would continue it instead)\n",
+                 partial.c_str(), what.c_str(), partial.c_str());
+  }
+  return AtomicOutput(target, tmp);
+}
+
 CheckpointWriter::CheckpointWriter(const fs::path& target, const Header& header)
-    : output_(target), dimension_(header.dimension) {
+    : output_(claim(target, false)), dimension_(header.dimension) {
   refuse_overwriting_inputs(target, header);
   try {
     file_ = std::make_unique<h5::File>(h5::File::create(output_.temporary()));
@@ -203,23 +263,60 @@ std::unique_ptr<CheckpointWriter> CheckpointWriter::append(const fs::path& exist
     for (const auto& name : check.series_names()) check.read_series(name);
   }
   refuse_overwriting_inputs(target, header);
-  AtomicOutput out(target);
-  fs::copy_file(existing, out.temporary(), fs::copy_options::overwrite_existing);
+  std::error_code ec;
+  const bool its_partial = fs::exists(partial_path(target)) && fs::equivalent(existing, partial_path(target), ec);
+  AtomicOutput out = claim(target, its_partial);
+  // The copy: `existing` (the .partial too) stays as it is until this run's first flush.
+  std::error_code copy_error;
+  fs::copy_file(existing, out.temporary(), fs::copy_options::overwrite_existing, copy_error);
+  if (copy_error)
+    throw RunError(target.string() + ": cannot write checkpoint (" + copy_error.message() +
+                   "); nothing was written in its place");
   auto file = std::make_unique<h5::File>(h5::File::open_rw(out.temporary()));
   std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(std::move(out), std::move(file)));
   w->dimension_ = header.dimension;
-  w->file().set_attr("/", "config", header.config);
-  w->file().set_attr("/", "status", std::string("incomplete"));
+  w->file_->set_attr("/", "config", header.config);
+  w->file_->set_attr("/", "status", std::string("incomplete"));
   return w;
 }
 
 CheckpointWriter::~CheckpointWriter() {
-  // AtomicOutput then removes the uncommitted temporary file; a close that fails here has
-  // nothing left to save.
+  // AtomicOutput then removes the uncommitted temporary file (the .partial, if any, stays: it
+  // holds everything up to the last flush); a close that fails here has nothing left to save.
   try {
     if (file_) file_->close();
   } catch (const std::exception&) {
   }
+}
+
+h5::File& CheckpointWriter::file() {
+  if (has_partial_) throw RunError(target().string() + ": written to directly after a flush (a bug)");
+  return *file_;
+}
+
+void CheckpointWriter::fail() {
+  if (failed_.empty()) {
+    const fs::path partial = partial_path(target());
+    failed_ = target().string() + ": cannot write checkpoint (disk full or file-size limit?); ";
+    if (has_partial_)
+      failed_ += partial.string() + " keeps the snapshots up to step " + std::to_string(partial_last_step_) +
+                 " (continue with --resume " + partial.string() + ")";
+    else
+      failed_ += "nothing was written in its place";
+  }
+  throw RunError(failed_);
+}
+
+void CheckpointWriter::apply(Op op) {
+  if (!failed_.empty()) throw RunError(failed_);
+  killpoint("before a write");
+  try {
+    op(*file_);
+  } catch (const RunError&) {  // what libhdf5 could not write, in the temporary file
+    fail();
+  }
+  killpoint("after a write");
+  if (has_partial_) since_flush_.push_back(std::move(op));
 }
 
 void CheckpointWriter::write_header(const Header& h) {
@@ -266,114 +363,170 @@ void CheckpointWriter::write_header(const Header& h) {
 
 void CheckpointWriter::write_mesh(const mesh::TetMesh& m) {
   m.validate(output_.target().string() + ": mesh");
-  h5::File& f = *file_;
   std::vector<double> xyz;
   xyz.reserve(3 * m.nodes.size());
   for (const auto& p : m.nodes) { xyz.push_back(p.x()); xyz.push_back(p.y()); xyz.push_back(p.z()); }
-  require_finite(xyz, f.where("/mesh/nodes"));
-  f.write("/mesh/nodes", xyz, {static_cast<std::int64_t>(m.nodes.size()), 3}, "m");
-  std::vector<std::int32_t> tets;
-  tets.reserve(4 * m.tets.size());
-  for (const auto& t : m.tets) tets.insert(tets.end(), t.begin(), t.end());
-  f.write("/mesh/tetrahedra", tets, {static_cast<std::int64_t>(m.tets.size()), 4});
-  if (!m.tet_regions.empty()) {
-    f.write("/mesh/tet_regions", std::vector<std::int32_t>(m.tet_regions), {static_cast<std::int64_t>(m.tet_regions.size())});
-    f.write_strings("/mesh/region_names", m.region_names);
-  }
-  std::vector<std::int32_t> faces;
-  faces.reserve(3 * m.faces.size());
-  for (const auto& t : m.faces) faces.insert(faces.end(), t.begin(), t.end());
-  f.write("/mesh/boundary/faces", faces, {static_cast<std::int64_t>(m.faces.size()), 3});
-  f.write("/mesh/boundary/face_tags", std::vector<std::int32_t>(m.face_tags), {static_cast<std::int64_t>(m.face_tags.size())});
-  f.write_strings("/mesh/boundary/tag_names", m.tag_names);
-  f.ensure_group("/mesh/node_sets");
-  for (const auto& [name, set] : m.node_sets)
-    f.write("/mesh/node_sets/" + name, std::vector<std::int32_t>(set), {static_cast<std::int64_t>(set.size())});
+  require_finite(xyz, target().string() + ": /mesh/nodes: ");
+  apply([m, xyz = std::move(xyz)](h5::File& f) {
+    f.write("/mesh/nodes", xyz, {static_cast<std::int64_t>(m.nodes.size()), 3}, "m");
+    std::vector<std::int32_t> tets;
+    tets.reserve(4 * m.tets.size());
+    for (const auto& t : m.tets) tets.insert(tets.end(), t.begin(), t.end());
+    f.write("/mesh/tetrahedra", tets, {static_cast<std::int64_t>(m.tets.size()), 4});
+    if (!m.tet_regions.empty()) {
+      f.write("/mesh/tet_regions", std::vector<std::int32_t>(m.tet_regions), {static_cast<std::int64_t>(m.tet_regions.size())});
+      f.write_strings("/mesh/region_names", m.region_names);
+    }
+    std::vector<std::int32_t> faces;
+    faces.reserve(3 * m.faces.size());
+    for (const auto& t : m.faces) faces.insert(faces.end(), t.begin(), t.end());
+    f.write("/mesh/boundary/faces", faces, {static_cast<std::int64_t>(m.faces.size()), 3});
+    f.write("/mesh/boundary/face_tags", std::vector<std::int32_t>(m.face_tags), {static_cast<std::int64_t>(m.face_tags.size())});
+    f.write_strings("/mesh/boundary/tag_names", m.tag_names);
+    f.ensure_group("/mesh/node_sets");
+    for (const auto& [name, set] : m.node_sets)
+      f.write("/mesh/node_sets/" + name, std::vector<std::int32_t>(set), {static_cast<std::int64_t>(set.size())});
+  });
 }
 
 void CheckpointWriter::write_snapshot(const Snapshot& s) {
-  h5::File& f = *file_;
+  // Everything that can refuse the snapshot does so before anything is written: a failure
+  // inside apply() is one of writing.
   const std::string base = step_path(s.step);
-  f.remove(base);
-  f.ensure_group(base);
-  f.set_attr(base, "time", s.time);
-  f.set_attr(base, "dt", s.dt);
-  f.set_attr(base, "timeUnitSI", 1.0);
-  auto write_fields = [&](const std::map<std::string, Field>& fields, const char* kind,
-                          const char* count_path) {
+  const std::string where = target().string() + ": " + base;
+  auto check_fields = [&](const std::map<std::string, Field>& fields, const char* kind, const char* count_path) {
     if (fields.empty()) return;
-    if (!f.exists(count_path))
-      throw RunError(f.where(base) + std::string(kind) + " fields need the mesh written first");
-    const auto count = f.shape_of(count_path)[0];
+    if (!file_->exists(count_path))
+      throw RunError(where + ": " + std::string(kind) + " fields need the mesh written first");
+    const auto count = file_->shape_of(count_path)[0];
     for (const auto& [name, field] : fields) {
-      const std::string p = base + "/mesh/" + kind + "/" + name;
-      if (field.components < 1 ||
-          static_cast<std::int64_t>(field.values.size()) != count * field.components)
-        throw RunError(f.where(p) + std::to_string(field.values.size()) + " values, expected " +
-                       std::to_string(count) + " x " + std::to_string(field.components));
-      require_finite(field.values, f.where(p));
-      h5::Shape shape{count};
-      if (field.components > 1) shape.push_back(field.components);
-      f.write(p, field.values, shape, field.unit);
+      const std::string p = where + "/mesh/" + kind + "/" + name + ": ";
+      if (field.components < 1 || static_cast<std::int64_t>(field.values.size()) != count * field.components)
+        throw RunError(p + std::to_string(field.values.size()) + " values, expected " + std::to_string(count) + " x " +
+                       std::to_string(field.components));
+      require_finite(field.values, p);
     }
   };
-  write_fields(s.nodal, "nodal", "/mesh/nodes");
-  write_fields(s.element, "element", "/mesh/tetrahedra");
-  for (const auto& [species, p] : s.particles) write_particles(f, base + "/particles/" + species, p, dimension_);
+  check_fields(s.nodal, "nodal", "/mesh/nodes");
+  check_fields(s.element, "element", "/mesh/tetrahedra");
+  for (const auto& [species, p] : s.particles) {
+    const std::string w = where + "/particles/" + species + ": ";
+    p.validate(w);
+    for (const auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.mass, &p.density, &p.enthalpy, &p.temperature,
+                          &p.smoothing_length})
+      require_finite(*v, w);
+    for (const auto& [name, e] : p.extra) require_finite(e.values, w + name + ": ");
+  }
+  apply([s, base, dimension = dimension_](h5::File& f) {
+    f.remove(base);
+    f.ensure_group(base);
+    f.set_attr(base, "time", s.time);
+    f.set_attr(base, "dt", s.dt);
+    f.set_attr(base, "timeUnitSI", 1.0);
+    auto write_fields = [&](const std::map<std::string, Field>& fields, const char* kind, const char* count_path) {
+      if (fields.empty()) return;
+      const auto count = f.shape_of(count_path)[0];
+      for (const auto& [name, field] : fields) {
+        h5::Shape shape{count};
+        if (field.components > 1) shape.push_back(field.components);
+        f.write(base + "/mesh/" + kind + "/" + name, field.values, shape, field.unit);
+      }
+    };
+    write_fields(s.nodal, "nodal", "/mesh/nodes");
+    write_fields(s.element, "element", "/mesh/tetrahedra");
+    for (const auto& [species, p] : s.particles) write_particles(f, base + "/particles/" + species, p, dimension);
+  });
+  last_step_ = s.step;
 }
 
 void CheckpointWriter::write_series(const std::string& name, const Series& s) {
-  h5::File& f = *file_;
   const std::string base = "/series/" + name;
-  f.remove(base);
-  f.ensure_group(base);
   if (s.units.size() != s.names.size() || s.columns.size() != s.names.size())
-    throw RunError(f.where(base) + "names, units and columns differ in number");
-  for (std::size_t i = 0; i < s.names.size(); ++i) {
-    if (s.columns[i].size() != s.rows())
-      throw RunError(f.where(base) + "columns of unequal length");
-    f.write(base + "/" + s.names[i], s.columns[i], {static_cast<std::int64_t>(s.rows())}, s.units[i]);
-  }
-  f.set_attr(base, "columns", s.names);
+    throw RunError(target().string() + ": " + base + ": names, units and columns differ in number");
+  for (std::size_t i = 0; i < s.names.size(); ++i)
+    if (s.columns[i].size() != s.rows()) throw RunError(target().string() + ": " + base + ": columns of unequal length");
+  apply([s, base](h5::File& f) {
+    f.remove(base);
+    f.ensure_group(base);
+    for (std::size_t i = 0; i < s.names.size(); ++i)
+      f.write(base + "/" + s.names[i], s.columns[i], {static_cast<std::int64_t>(s.rows())}, s.units[i]);
+    f.set_attr(base, "columns", s.names);
+  });
 }
 
 void CheckpointWriter::write_state(const std::string& solver, const SolverState& st) {
-  h5::File& f = *file_;
   const std::string base = "/state/" + solver;
-  f.remove(base);
-  f.ensure_group(base + "/reals");
-  f.ensure_group(base + "/integers");
-  f.ensure_group(base + "/text");
-  for (const auto& [k, v] : st.reals) {
-    require_finite(v, f.where(base + "/reals/" + k));
-    f.write(base + "/reals/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
-  }
-  for (const auto& [k, v] : st.integers)
-    f.write(base + "/integers/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
-  for (const auto& [k, v] : st.text) f.write_strings(base + "/text/" + k, {v});
+  for (const auto& [k, v] : st.reals) require_finite(v, target().string() + ": " + base + "/reals/" + k + ": ");
+  apply([st, base](h5::File& f) {
+    f.remove(base);
+    f.ensure_group(base + "/reals");
+    f.ensure_group(base + "/integers");
+    f.ensure_group(base + "/text");
+    for (const auto& [k, v] : st.reals) f.write(base + "/reals/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
+    for (const auto& [k, v] : st.integers)
+      f.write(base + "/integers/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
+    for (const auto& [k, v] : st.text) f.write_strings(base + "/text/" + k, {v});
+  });
 }
 
-void CheckpointWriter::set_status(const std::string& status) { file_->set_attr("/", "status", status); }
+void CheckpointWriter::remove(const std::string& object) {
+  apply([object](h5::File& f) { f.remove(object); });
+}
+
+void CheckpointWriter::set_status(const std::string& status) {
+  apply([status](h5::File& f) { f.set_attr("/", "status", status); });
+}
 
 void CheckpointWriter::flush() {
+  if (!failed_.empty()) throw RunError(failed_);
+  const fs::path tmp = output_.temporary(), partial = partial_path(target());
   try {
     file_->flush();
-  } catch (const RunError&) {  // the temporary file's name would mean nothing to the user
-    throw RunError(output_.target().string() + ": cannot write checkpoint (disk full or file-size limit?)");
+    file_->close();
+    file_.reset();
+    killpoint("flush: closed");
+    bool swapped = false;
+    if (has_partial_) {
+      // The two names swap in one rename: the .partial is this file from then on.
+      swapped = ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, partial.c_str(), RENAME_EXCHANGE) == 0;
+      if (!swapped && errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP) throw RunError("rename");
+    }
+    if (!swapped) {  // the first flush, or a file system without RENAME_EXCHANGE: a copy
+      std::error_code ec;
+      fs::rename(tmp, partial, ec);
+      if (ec) throw RunError("rename");
+      killpoint("flush: renamed");
+      fs::copy_file(partial, tmp, fs::copy_options::overwrite_existing, ec);
+      if (ec) throw RunError("copy");
+      since_flush_.clear();
+    }
+    killpoint("flush: swapped");
+    has_partial_ = true;
+    partial_last_step_ = last_step_;
+    file_ = std::make_unique<h5::File>(h5::File::open_rw(tmp));
+    // The older file catches up (the .partial is not touched again before the next flush).
+    for (const Op& op : since_flush_) op(*file_);
+    since_flush_.clear();
+    killpoint("flush: caught up");
+  } catch (const std::exception&) {  // InputError, RunError, filesystem_error: the .partial is as it was
+    fail();
   }
 }
 
 void CheckpointWriter::commit() {
+  if (!failed_.empty()) throw RunError(failed_);
   if (file_->attr_string("/", "status") == "incomplete") set_status("complete");
   const std::string xmf = xdmf_for(*file_, output_.target().filename().string());
   try {
     file_->flush();
     file_->close();
   } catch (const RunError&) {  // nothing is renamed: the target keeps what it held
-    throw RunError(output_.target().string() + ": cannot write checkpoint (disk full or file-size limit?); "
-                   "nothing was written in its place");
+    fail();
   }
   output_.commit();
+  // The .partial (this run's, or the one it resumed, or a stale one) is superseded.
+  std::error_code ec;
+  fs::remove(partial_path(target()), ec);
   write_text_atomically(fs::path(output_.target().string() + ".xmf"), xmf);
 }
 

@@ -20,6 +20,7 @@
 // An XDMF file (<target>.xmf) is written beside each checkpoint on commit().
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -92,38 +93,66 @@ struct SolverState {
   std::map<std::string, std::string> text;
 };
 
-// Writes a checkpoint to a temporary file beside `target`; nothing appears at `target`
-// until commit(). Destroying an uncommitted writer removes the temporary file.
+// Writes a checkpoint to a temporary file beside `target`, ".<name>.tmp"; nothing appears at
+// `target` until commit(). Destroying an uncommitted writer removes the temporary file.
+//
+// A long run (solidus-heat, solidus-sph) calls flush() after each snapshot. The first flush()
+// renames the temporary file to "<target>.partial" and goes on in a copy of it; every later
+// one closes the temporary file and swaps the two names (one rename, atomic), then applies
+// what the last flush brought to the older file, now the temporary one. So "<target>.partial"
+// is always a closed, complete HDF5 file as of the last flush, whatever happens to the process
+// (SIGKILL, a full disk) while it writes: a checkpoint of status "incomplete" that --resume
+// continues. commit() removes it. A write that fails (a full disk, a file-size limit) makes
+// every later call fail with the same one-line message, which names what the .partial keeps.
 class CheckpointWriter {
  public:
   CheckpointWriter(const std::filesystem::path& target, const Header& header);
   // Continues an unfinished or finished checkpoint (resume): its content is copied to the
   // temporary file, which is then appended to. Stage and tool must match the header.
+  // `existing` may be the target's own .partial.
   static std::unique_ptr<CheckpointWriter> append(const std::filesystem::path& existing,
                                                   const std::filesystem::path& target,
                                                   const Header& header);
   ~CheckpointWriter();
 
+  // "<target>.partial" and ".<target's name>.tmp" beside the target.
+  static std::filesystem::path partial_path(const std::filesystem::path& target);
+  static std::filesystem::path temporary_path(const std::filesystem::path& target);
+
   void write_mesh(const mesh::TetMesh& mesh);
   void write_snapshot(const Snapshot& snapshot);
   void write_series(const std::string& name, const Series& series);  // replaces an existing one
   void write_state(const std::string& solver, const SolverState& state);  // replaces
+  void remove(const std::string& object);  // a group or dataset; nothing if absent
   // "complete" by default; a solver that stopped itself sets e.g. "stopped: density runaway at step 1200".
   void set_status(const std::string& status);
-  // Flushes to disk without committing (long runs: the temp file then holds every snapshot so far).
+  // Makes what was written so far the content of "<target>.partial" (above).
   void flush();
-  // Writes the XDMF, closes, fsyncs and renames both files into place.
+  // Writes the XDMF, closes, fsyncs and renames both files into place; removes the .partial.
   void commit();
 
-  h5::File& file() { return *file_; }
+  // Direct access for what the writer has no call for (solidus-mesh's quality attributes):
+  // only before the first flush(), as what is written through it is not carried to the
+  // .partial's copy.
+  h5::File& file();
   const std::filesystem::path& target() const { return output_.target(); }
 
  private:
+  using Op = std::function<void(h5::File&)>;
   CheckpointWriter(AtomicOutput output, std::unique_ptr<h5::File> file);
+  static AtomicOutput claim(const std::filesystem::path& target, bool resuming_its_partial);
   void write_header(const Header& header);
+  // Runs `op` on the temporary file and, once there is a .partial, keeps it for the copy.
+  void apply(Op op);
+  [[noreturn]] void fail();
   AtomicOutput output_;
   std::unique_ptr<h5::File> file_;
   int dimension_ = 3;
+  bool has_partial_ = false;
+  std::vector<Op> since_flush_;        // applied to the temporary file since the last flush
+  std::int64_t last_step_ = -1;        // of the last snapshot written
+  std::int64_t partial_last_step_ = -1;  // ... and the last one the .partial holds
+  std::string failed_;                 // once a write failed: the message every call throws
 };
 
 struct StepInfo {

@@ -31,6 +31,34 @@ void describe_porosity(std::ostream& o, const CheckpointReader& r) {
   if (f.has_attr("/", "vdb_file")) o << "    grids: " << f.attr_string("/", "vdb_file") << " (path relative to this file's folder)\n";
 }
 
+// A run that did not finish: what it keeps and how it goes on. "incomplete" is the status of a
+// CheckpointWriter's files until commit(): the <output>.partial of a run that was killed (or is
+// still running), complete up to its last flushed snapshot.
+void describe_unfinished(std::ostream& o, const CheckpointReader& r) {
+  const std::string status = r.status();
+  const bool stopped = status.rfind("stopped", 0) == 0;
+  if (status != "incomplete" && !stopped) return;
+  const std::string path = r.path().string();
+  const std::string solver = to_string(r.stage());
+  const auto steps = r.steps();
+  const std::string kept = steps.empty() ? std::string("no snapshot")
+                                         : "the snapshots up to step " + std::to_string(steps.back().step) + " (t = " +
+                                               [&] { std::ostringstream t; t.precision(6); t << steps.back().time; return t.str(); }() + " s)";
+  if (!stopped) {
+    const std::string suffix = ".partial";
+    const bool partial = path.size() > suffix.size() && path.compare(path.size() - suffix.size(), suffix.size(), suffix) == 0;
+    o << "  unfinished: " << (partial ? "left by a run that was killed (or is still running); " : "a run's temporary file; ")
+      << "complete up to its last snapshot: " << kept << "\n";
+    if (r.has_state(solver) && !steps.empty())
+      o << "    continue: " << r.tool() << " --resume " << path
+        << (partial ? " --output " + path.substr(0, path.size() - suffix.size()) : std::string()) << " (and the run's options)\n";
+    else
+      o << "    continue: not resumable (no /state/" << solver << " and snapshot yet); run the stage again\n";
+  } else if (r.has_state(solver)) {
+    o << "  stopped:    keeps " << kept << "; continue with " << r.tool() << " --resume " << path << "\n";
+  }
+}
+
 }  // namespace
 
 std::string describe(const CheckpointReader& r, bool verbose) {
@@ -40,6 +68,7 @@ std::string describe(const CheckpointReader& r, bool verbose) {
   o << "  stage:      " << to_string(r.stage()) << " (written by " << r.tool() << " " << r.tool_version()
     << ", source " << r.source_revision() << ")\n";
   o << "  status:     " << r.status() << "\n";
+  describe_unfinished(o, r);
   const auto chain = r.provenance();
   if (chain.empty()) {
     o << "  provenance: none (first stage)\n";

@@ -16,7 +16,8 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
   app.add_option("--resume", o.resume,
                  "Continue the run stored in this SPH checkpoint from its last snapshot (the same options but for "
                  "a larger --end-time or --max-steps, --threads, --pair-loop and --timing: others are refused); "
-                 "the output then holds the whole run")
+                 "the output then holds the whole run. A run that was killed (SIGKILL, a lost node, a full disk) "
+                 "leaves OUTPUT.partial, complete up to its last snapshot: resume that")
       ->check(CLI::ExistingFile)->group(io);
   app.add_option("--species", o.species,
                  "Particle species name, letters, digits, '_', '-' or '.' [default: fluid for a scene, steel for --input]")

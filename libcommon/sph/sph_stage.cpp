@@ -169,7 +169,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   FlowSolver solver = solver_of();
   const std::string species = setup.species;
   auto write_snapshot = [&](double dt, bool scheduled) {
-    if (const auto old = schedule.take_superseded(solver.step())) writer->file().remove("/data/" + std::to_string(*old));
+    if (const auto old = schedule.take_superseded(solver.step())) writer->remove("/data/" + std::to_string(*old));
     schedule.record(solver.step(), solver.time(), scheduled);
     io::Snapshot snap;
     snap.step = solver.step();

@@ -246,6 +246,56 @@ TEST(Checkpoint, AppendContinuesAnExistingFile) {
   EXPECT_THROW(io::CheckpointWriter::append(file, file, header(io::Stage::heat)), InputError);
 }
 
+// flush() keeps <target>.partial a complete checkpoint as of the last flush: writes after it
+// do not reach it until the next flush; a writer destroyed uncommitted (a failure; a SIGKILL
+// leaves the same files) leaves it with no temporary file; append() continues it into the
+// target, and the commit removes it.
+TEST(Checkpoint, FlushKeepsAPartialFileThatAppendContinues) {
+  TempDir dir;
+  const auto target = dir / "run.h5";
+  const auto partial = io::CheckpointWriter::partial_path(target);
+  EXPECT_EQ(partial, dir / "run.h5.partial");
+  auto snapshot = [](std::int64_t step) {
+    io::Snapshot s;
+    s.step = step;
+    s.time = 0.5 * double(step);
+    s.particles["steel"] = some_particles(4);
+    return s;
+  };
+  auto steps_in = [](const fs::path& f) {
+    std::vector<std::int64_t> out;
+    for (const auto& s : io::CheckpointReader(f).steps()) out.push_back(s.step);
+    return out;
+  };
+  {
+    io::CheckpointWriter w(target, header(io::Stage::sph));
+    w.write_snapshot(snapshot(0));
+    EXPECT_FALSE(fs::exists(partial)) << "a .partial before the first flush";
+    w.flush();
+    EXPECT_EQ(steps_in(partial), std::vector<std::int64_t>{0});
+    w.write_snapshot(snapshot(1));
+    w.flush();
+    w.write_snapshot(snapshot(2));
+    w.remove("/data/0");
+    EXPECT_EQ(steps_in(partial), (std::vector<std::int64_t>{0, 1})) << "a write after the flush reached the .partial";
+    EXPECT_EQ(io::CheckpointReader(partial).status(), "incomplete");
+  }
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_FALSE(fs::exists(io::CheckpointWriter::temporary_path(target)));
+  ASSERT_EQ(steps_in(partial), (std::vector<std::int64_t>{0, 1}));
+  {
+    auto w = io::CheckpointWriter::append(partial, target, header(io::Stage::sph));
+    w->write_snapshot(snapshot(2));
+    w->flush();
+    EXPECT_EQ(steps_in(partial), (std::vector<std::int64_t>{0, 1, 2}));
+    w->write_snapshot(snapshot(3));
+    w->commit();
+  }
+  EXPECT_FALSE(fs::exists(partial));
+  EXPECT_EQ(steps_in(target), (std::vector<std::int64_t>{0, 1, 2, 3}));
+  EXPECT_EQ(io::CheckpointReader(target).status(), "complete");
+}
+
 // A stage's input must be a finished run: a stopped or temporary checkpoint is refused (a
 // resume still reads it).
 TEST(CheckpointReader, RequireCompleteRefusesAStoppedRun) {

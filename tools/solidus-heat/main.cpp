@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
                        "Continue the run stored in this heat checkpoint from its /state/heat (written with "
                        "each snapshot; the same options but for a longer --programme or --end-time, a larger --max-steps, "
                        "and --dt-min and the Newton settings for a step that did not converge: others are refused); the output "
-                       "then holds the whole run, bitwise as an uninterrupted run would")
+                       "then holds the whole run, bitwise as an uninterrupted run would. A run that was killed (SIGKILL, a lost "
+                       "node, a full disk) leaves OUTPUT.partial, complete up to its last snapshot: resume that")
             ->check(CLI::ExistingFile);
         app.add_option("--max-steps", o.max_steps,
                        "Stop at this step number [1] (0: at the programme's end); the last state is kept")
