@@ -31,3 +31,12 @@ $(2) || { status=$$?; after=$$(stat -c %i $(1) 2>/dev/null || true); \
     echo "make: kept the stopped checkpoint as $(1).stopped (the target resume-$(notdir $(basename $(1))) continues it)" >&2; \
   fi; exit $$status; }
 endef
+
+# $(call run-resumable-stage,OUTPUT,COMMAND[,STOPPED]): run-stage for a stage that --resume
+# continues (solidus-heat, solidus-sph). A run of it that was killed (SIGKILL: the
+# out-of-memory killer, a batch system's limit, a lost node; or a full disk) leaves
+# OUTPUT.partial, complete up to its last snapshot: the recipe continues it, and runs the
+# stage from the start only when the tool refuses to (exit 2: the options changed since).
+# With STOPPED (a resume-<stage> target), it continues the newer of STOPPED and OUTPUT.partial,
+# and fails when there is neither. pipelines/continue-stage.sh does it.
+run-resumable-stage = $(call run-stage,$(1),$(TOP)/pipelines/continue-stage.sh $(if $(3),--stopped $(3) )$(1) $(2))

@@ -38,8 +38,9 @@ $(OUT):
 $(OUT)/mesh.h5: $(CASE)/mesh.ini $(MESH) | $(OUT)
 	$(MESH) --config $(CASE)/mesh.ini --output $@
 
+# A heat stage that was killed left heat.h5.partial: this continues it (run-resumable-stage).
 $(OUT)/heat.h5: $(OUT)/mesh.h5 $(CASE)/heat.ini $(MATERIAL) $(HEAT)
-	$(call run-stage,$@,$(HEAT) --config $(CASE)/heat.ini --material $(MATERIAL) --input $< --output $@)
+	$(call run-resumable-stage,$@,$(HEAT) --config $(CASE)/heat.ini --material $(MATERIAL) --input $< --output $@)
 
 $(OUT)/seed.h5: $(OUT)/heat.h5 $(CASE)/seed.ini $(MATERIAL) $(SEED)
 	$(SEED) --config $(CASE)/seed.ini --material $(MATERIAL) --input $< --output $@
@@ -51,12 +52,12 @@ summary: $(OUT)/summary.txt
 	@cat $<
 
 # A heat stage that stopped (a step that did not converge, Ctrl-C, SIGTERM) is kept as
-# heat.h5.stopped (conventions.mk, run-stage); this continues it from its last completed step
-# into heat.h5 (then `make` goes on). Plain `make` instead runs the stage again from the start.
+# heat.h5.stopped (conventions.mk, run-stage); this continues it, or a heat.h5.partial that a
+# killed run left if that is newer, from its last state into heat.h5 (then `make` goes on).
+# Plain `make` instead runs a stopped stage again from the start (and continues a .partial).
 resume-heat:
-	@test -f $(OUT)/heat.h5.stopped || { echo "resume-heat: no stopped heat stage to continue ($(OUT)/heat.h5.stopped)" >&2; exit 2; }
-	$(call run-stage,$(OUT)/heat.h5,$(HEAT) --config $(CASE)/heat.ini --material $(MATERIAL) \
-	  --input $(OUT)/mesh.h5 --resume $(OUT)/heat.h5.stopped --output $(OUT)/heat.h5)
+	$(call run-resumable-stage,$(OUT)/heat.h5,$(HEAT) --config $(CASE)/heat.ini --material $(MATERIAL) \
+	  --input $(OUT)/mesh.h5 --output $(OUT)/heat.h5,$(OUT)/heat.h5.stopped)
 	rm -f $(OUT)/heat.h5.stopped
 
 # restart-from-<stage> deletes that stage's output and every later one, then makes all.

@@ -10,7 +10,10 @@
 #      uninterrupted run, and removes heat.h5.stopped;
 #   3. resume-heat with nothing stopped: exit 2 and a message;
 #   4. a complete heat.h5 and a bad option (exit 2, nothing written): heat.h5 is left as it was,
-#      not taken for a stopped checkpoint.
+#      not taken for a stopped checkpoint;
+#   5. SIGKILL to the heat tool mid-run (as the out-of-memory killer would): heat.h5.partial is
+#      left, and a plain `make heat` continues it (conventions.mk, run-resumable-stage) into a
+#      heat.h5 h5diff-equal to the uninterrupted run's, leaving no .partial behind.
 set -euo pipefail
 set -m  # background jobs get their own process group, as a shell's foreground job has
 top=$1
@@ -54,7 +57,7 @@ pipeline CASE="$work/case" OUT="$out" mesh > /dev/null 2>&1
 pipeline CASE="$work/case" OUT="$out" heat > "$work/2.log" 2>&1 &
 job=$!
 for _ in $(seq 200); do
-  compgen -G "$out/.heat.h5.*.tmp" > /dev/null && break
+  [ -e "$out/.heat.h5.tmp" ] > /dev/null && break
   sleep 0.05
 done
 sleep 0.3
@@ -64,7 +67,7 @@ set +m
 # make may exit before its recipe has (it re-raises the signal), while the tool commits its
 # checkpoint and the recipe moves it: wait for that, as a user at the prompt would see it.
 for _ in $(seq 400); do
-  [ -f "$out/heat.h5.stopped" ] && ! compgen -G "$out/.heat.h5.*.tmp" > /dev/null && break
+  [ -f "$out/heat.h5.stopped" ] && ! [ -e "$out/.heat.h5.tmp" ] > /dev/null && break
   sleep 0.05
 done
 [ ! -e "$out/heat.h5" ] || fail "heat.h5 left in place after SIGTERM"
@@ -86,7 +89,7 @@ done
 rc=0
 pipeline CASE="$work/case" OUT="$work/empty" resume-heat > "$work/3.log" 2>&1 || rc=$?
 [ "$rc" -ne 0 ] || fail "resume-heat with nothing stopped exited 0"
-grep -q "no stopped heat stage to continue" "$work/3.log" || { cat "$work/3.log"; fail "resume-heat gave no reason"; }
+grep -q "no stopped or killed stage to continue" "$work/3.log" || { cat "$work/3.log"; fail "resume-heat gave no reason"; }
 
 # 4. A bad option after a complete run: the complete heat.h5 stays, nothing is called stopped.
 case_dir "$work/bad" "dt = -1"
@@ -95,4 +98,30 @@ before=$(stat -c %i "$ref/heat.h5")
 if pipeline CASE="$work/bad" OUT="$ref" heat > "$work/4.log" 2>&1; then fail "make accepted dt = -1"; fi
 [ "$(stat -c %i "$ref/heat.h5" 2>/dev/null)" = "$before" ] || fail "a failed start moved or deleted the complete heat.h5"
 [ ! -e "$ref/heat.h5.stopped" ] || fail "a run that wrote nothing was kept as stopped"
+
+# 5. SIGKILL to the tool after its first snapshots, then plain make.
+out=$work/out5
+pipeline CASE="$work/case" OUT="$out" mesh > /dev/null 2>&1
+set -m
+pipeline CASE="$work/case" OUT="$out" heat > "$work/5.log" 2>&1 &
+job=$!
+for _ in $(seq 400); do
+  [ -e "$out/heat.h5.partial" ] && break
+  sleep 0.05
+done
+sleep 0.3
+# The tool alone, found in make's process group (set -m gave the job its own).
+tool=$(ps -e -o pid=,pgid=,comm= | awk -v g="$job" '$2 == g && $3 == "solidus-heat" { print $1 }')
+[ -n "$tool" ] || fail "no solidus-heat running under make"
+kill -KILL $tool
+wait "$job" && fail "make exited 0 after its heat tool was killed (the stage finished before the kill?)"
+set +m
+[ -f "$out/heat.h5.partial" ] || { cat "$work/5.log"; fail "no heat.h5.partial after SIGKILL"; }
+[ ! -e "$out/heat.h5" ] || fail "heat.h5 exists after the tool was killed"
+pipeline CASE="$work/case" OUT="$out" heat > "$work/5r.log" 2>&1 || { cat "$work/5r.log"; fail "make heat did not continue heat.h5.partial"; }
+grep -q "continuing $out/heat.h5.partial" "$work/5r.log" || { cat "$work/5r.log"; fail "make did not say it continued heat.h5.partial"; }
+[ ! -e "$out/heat.h5.partial" ] || fail "heat.h5.partial left after the resumed run completed"
+for d in /data /series /state; do
+  h5diff -q "$out/heat.h5" "$ref/heat.h5" "$d" || fail "the run continued from heat.h5.partial differs from the uninterrupted one in $d"
+done
 echo "pass"
