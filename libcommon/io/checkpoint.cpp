@@ -207,7 +207,7 @@ fs::path CheckpointWriter::temporary_path(const fs::path& target) {
 
 // The temporary file of an earlier run to the same target is left over from a run that was
 // killed: it is never the resumable copy (that is the .partial), so it goes, unless a live run
-// holds it (libhdf5 keeps an flock on a file it has open for writing).
+// holds it (a writer keeps an flock on its temporary file, lock_temporary()).
 AtomicOutput CheckpointWriter::claim(const fs::path& target, bool resuming_its_partial) {
   check_output_path(target, "");
   const fs::path tmp = temporary_path(target);
@@ -240,10 +240,11 @@ CheckpointWriter::CheckpointWriter(const fs::path& target, const Header& header)
     : output_(claim(target, false)), dimension_(header.dimension) {
   refuse_overwriting_inputs(target, header);
   try {
-    file_ = std::make_unique<h5::File>(h5::File::create(output_.temporary()));
+    file_ = std::make_unique<h5::File>(h5::File::create(output_.temporary(), false));
   } catch (const RunError&) {  // named by the target: the temporary file's name means nothing to the user
     throw RunError(target.string() + ": cannot create a file in its directory");
   }
+  lock_temporary();
   write_header(header);
 }
 
@@ -272,8 +273,9 @@ std::unique_ptr<CheckpointWriter> CheckpointWriter::append(const fs::path& exist
   if (copy_error)
     throw RunError(target.string() + ": cannot write checkpoint (" + copy_error.message() +
                    "); nothing was written in its place");
-  auto file = std::make_unique<h5::File>(h5::File::open_rw(out.temporary()));
+  auto file = std::make_unique<h5::File>(h5::File::open_rw(out.temporary(), false));
   std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(std::move(out), std::move(file)));
+  w->lock_temporary();
   w->dimension_ = header.dimension;
   w->file_->set_attr("/", "config", header.config);
   w->file_->set_attr("/", "status", std::string("incomplete"));
@@ -287,6 +289,21 @@ CheckpointWriter::~CheckpointWriter() {
     if (file_) file_->close();
   } catch (const std::exception&) {
   }
+  unlock_temporary();
+}
+
+// The writer's own flock on its temporary file, which claim() tests: libhdf5's would make a
+// reader's shared lock on the .partial (solidus-info, h5py) stop the writer from reopening that
+// file once the names are swapped, so the writer's files are opened without it.
+void CheckpointWriter::lock_temporary() {
+  unlock_temporary();
+  lock_fd_ = ::open(output_.temporary().c_str(), O_RDONLY | O_CLOEXEC);
+  if (lock_fd_ >= 0) ::flock(lock_fd_, LOCK_EX | LOCK_NB);
+}
+
+void CheckpointWriter::unlock_temporary() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);
+  lock_fd_ = -1;
 }
 
 h5::File& CheckpointWriter::file() {
@@ -484,6 +501,7 @@ void CheckpointWriter::flush() {
     file_->flush();
     file_->close();
     file_.reset();
+    unlock_temporary();  // from here its name is the .partial's, which readers may open
     killpoint("flush: closed");
     bool swapped = false;
     if (has_partial_) {
@@ -503,7 +521,8 @@ void CheckpointWriter::flush() {
     killpoint("flush: swapped");
     has_partial_ = true;
     partial_last_step_ = last_step_;
-    file_ = std::make_unique<h5::File>(h5::File::open_rw(tmp));
+    file_ = std::make_unique<h5::File>(h5::File::open_rw(tmp, false));
+    lock_temporary();
     // The older file catches up (the .partial is not touched again before the next flush).
     for (const Op& op : since_flush_) op(*file_);
     since_flush_.clear();

@@ -145,6 +145,8 @@ class CheckpointWriter {
   // Runs `op` on the temporary file and, once there is a .partial, keeps it for the copy.
   void apply(Op op);
   [[noreturn]] void fail();
+  void lock_temporary();
+  void unlock_temporary();
   AtomicOutput output_;
   std::unique_ptr<h5::File> file_;
   int dimension_ = 3;
@@ -153,6 +155,7 @@ class CheckpointWriter {
   std::int64_t last_step_ = -1;        // of the last snapshot written
   std::int64_t partial_last_step_ = -1;  // ... and the last one the .partial holds
   std::string failed_;                 // once a write failed: the message every call throws
+  int lock_fd_ = -1;                   // holds lock_temporary()'s flock
 };
 
 struct StepInfo {

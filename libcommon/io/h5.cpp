@@ -123,11 +123,20 @@ std::string shape_to_string(const Shape& s) {
   return o.str();
 }
 
-File File::create(const fs::path& path) {
+namespace {
+Handle access_list(bool file_locking) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  if (!file_locking) H5Pset_file_locking(fapl.get(), 0, 1);
+  return fapl;
+}
+}  // namespace
+
+File File::create(const fs::path& path, bool file_locking) {
   silence_hdf5_errors();
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
   H5Pset_obj_track_times(fcpl.get(), 0);  // the root group's timestamps
-  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT);
+  const Handle fapl = access_list(file_locking);
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   if (id < 0) throw RunError(path.string() + ": cannot create HDF5 file");
   return File(Handle(id), path);
 }
@@ -142,12 +151,13 @@ File File::open_read(const fs::path& path) {
   return File(Handle(id), path);
 }
 
-File File::open_rw(const fs::path& path) {
+File File::open_rw(const fs::path& path, bool file_locking) {
   silence_hdf5_errors();
   require_regular_file(path, "an HDF5 checkpoint");
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw InputError(path.string() + ": not an HDF5 file (expected a Solidus checkpoint)");
-  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const Handle fapl = access_list(file_locking);
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get());
   if (id < 0) throw InputError(path.string() + ": cannot open HDF5 file for writing");
   return File(Handle(id), path);
 }

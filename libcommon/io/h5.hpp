@@ -44,12 +44,13 @@ std::string shape_to_string(const Shape& s);
 
 class File {
  public:
-  // Creates (truncates) a file for writing.
-  static File create(const std::filesystem::path& path);
+  // Creates (truncates) a file for writing. `file_locking` false: without libhdf5's flock on it
+  // (io::CheckpointWriter locks its files itself, and a reader's shared lock must not stop it).
+  static File create(const std::filesystem::path& path, bool file_locking = true);
   // Opens read-only; InputError if missing or not HDF5.
   static File open_read(const std::filesystem::path& path);
   // Opens read-write (append a snapshot to an unfinished output).
-  static File open_rw(const std::filesystem::path& path);
+  static File open_rw(const std::filesystem::path& path, bool file_locking = true);
 
   const std::filesystem::path& path() const { return path_; }
   hid_t id() const { return handle_.get(); }

@@ -5,7 +5,10 @@
 #include <fstream>
 #include <limits>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "core/error.hpp"
 #include "core/sha256.hpp"
@@ -274,7 +277,16 @@ TEST(Checkpoint, FlushKeepsAPartialFileThatAppendContinues) {
     w.flush();
     EXPECT_EQ(steps_in(partial), std::vector<std::int64_t>{0});
     w.write_snapshot(snapshot(1));
-    w.flush();
+    {
+      // A reader of the .partial in another process (solidus-info during the run) holds
+      // libhdf5's shared flock on it: the flush, which swaps it and reopens it for writing,
+      // must not fail for that.
+      const int reader = ::open(partial.c_str(), O_RDONLY);
+      ASSERT_GE(reader, 0);
+      ASSERT_EQ(::flock(reader, LOCK_SH), 0);
+      EXPECT_NO_THROW(w.flush());
+      ::close(reader);
+    }
     w.write_snapshot(snapshot(2));
     w.remove("/data/0");
     EXPECT_EQ(steps_in(partial), (std::vector<std::int64_t>{0, 1})) << "a write after the flush reached the .partial";
