@@ -462,19 +462,47 @@ void CheckpointWriter::write_series(const std::string& name, const Series& s) {
     throw RunError(target().string() + ": " + base + ": names, units and columns differ in number");
   for (std::size_t i = 0; i < s.names.size(); ++i)
     if (s.columns[i].size() != s.rows()) throw RunError(target().string() + ": " + base + ": columns of unequal length");
-  apply([s, base](h5::File& f) {
-    f.remove(base);
+  // The stages' series only grow: rows this writer wrote before are written again only when
+  // they changed (a long run's series, rewritten whole with each snapshot, made appending to a
+  // checkpoint of many snapshots slow down with their number, docs/reliability.md).
+  std::size_t kept = 0;
+  if (const auto it = written_series_.find(name);
+      it != written_series_.end() && it->second.names == s.names && it->second.units == s.units &&
+      it->second.rows() <= s.rows()) {
+    kept = it->second.rows();
+    for (std::size_t i = 0; i < s.names.size() && kept > 0; ++i)
+      if (!std::equal(it->second.columns[i].begin(), it->second.columns[i].end(), s.columns[i].begin())) kept = 0;
+  }
+  apply([s, base, kept](h5::File& f) {
+    if (kept == 0) f.remove(base);
     f.ensure_group(base);
-    for (std::size_t i = 0; i < s.names.size(); ++i)
-      f.write(base + "/" + s.names[i], s.columns[i], {static_cast<std::int64_t>(s.rows())}, s.units[i]);
+    for (std::size_t i = 0; i < s.names.size(); ++i) f.write_growing(base + "/" + s.names[i], s.columns[i], kept, s.units[i]);
     f.set_attr(base, "columns", s.names);
   });
+  written_series_[name] = s;
 }
 
 void CheckpointWriter::write_state(const std::string& solver, const SolverState& st) {
   const std::string base = "/state/" + solver;
   for (const auto& [k, v] : st.reals) require_finite(v, target().string() + ": " + base + "/reals/" + k + ": ");
   apply([st, base](h5::File& f) {
+    // The same arrays as the last state's, of the same lengths (a stage's state with each
+    // snapshot): written in place, so that the file does not grow by a state per snapshot.
+    auto keys = [](const auto& m) {
+      std::vector<std::string> k;
+      for (const auto& [name, v] : m) k.push_back(name);
+      return k;
+    };
+    if (f.is_group(base) && f.children(base + "/reals") == keys(st.reals) &&
+        f.children(base + "/integers") == keys(st.integers) && f.children(base + "/text") == keys(st.text)) {
+      bool in_place = true;
+      for (const auto& [k, v] : st.reals) in_place = in_place && f.overwrite(base + "/reals/" + k, v);
+      for (const auto& [k, v] : st.integers) in_place = in_place && f.overwrite(base + "/integers/" + k, v);
+      if (in_place) {
+        for (const auto& [k, v] : st.text) f.write_strings(base + "/text/" + k, {v});
+        return;
+      }
+    }
     f.remove(base);
     f.ensure_group(base + "/reals");
     f.ensure_group(base + "/integers");
@@ -542,6 +570,7 @@ void CheckpointWriter::commit() {
   } catch (const RunError&) {  // nothing is renamed: the target keeps what it held
     fail();
   }
+  unlock_temporary();  // the file becomes the target, which readers open with libhdf5's flock
   output_.commit();
   // The .partial (this run's, or the one it resumed, or a stale one) is superseded.
   std::error_code ec;

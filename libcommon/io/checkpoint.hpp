@@ -156,6 +156,7 @@ class CheckpointWriter {
   std::int64_t partial_last_step_ = -1;  // ... and the last one the .partial holds
   std::string failed_;                 // once a write failed: the message every call throws
   int lock_fd_ = -1;                   // holds lock_temporary()'s flock
+  std::map<std::string, Series> written_series_;  // the last of each series written
 };
 
 struct StepInfo {

@@ -254,6 +254,60 @@ void File::write(const std::string& p, const std::vector<std::int32_t>& d, const
 void File::write(const std::string& p, const std::vector<std::int8_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
 void File::write(const std::string& p, const std::vector<std::uint64_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
 
+namespace {
+template <class T>
+bool overwrite_impl(File& f, const std::string& path, const std::vector<T>& data) {
+  if (!f.exists(path) || f.is_group(path)) return false;
+  Handle ds(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) return false;
+  Handle space(H5Dget_space(ds.get()));
+  Handle type(H5Dget_type(ds.get()));
+  hsize_t dims[1] = {0};
+  if (H5Sget_simple_extent_ndims(space.get()) != 1 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 1 ||
+      dims[0] != data.size() || H5Tequal(type.get(), native_type<T>()) <= 0)
+    return false;
+  if (!data.empty() && H5Dwrite(ds.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw RunError(f.where(path) + "cannot write dataset");
+  return true;
+}
+}  // namespace
+
+bool File::overwrite(const std::string& p, const std::vector<double>& d) { return overwrite_impl(*this, p, d); }
+bool File::overwrite(const std::string& p, const std::vector<std::int64_t>& d) { return overwrite_impl(*this, p, d); }
+
+void File::write_growing(const std::string& path, const std::vector<double>& data, std::size_t kept,
+                         const std::string& unit) {
+  if (kept > 0 && kept <= data.size() && exists(path) && !is_group(path)) {
+    Handle ds(H5Dopen2(id(), path.c_str(), H5P_DEFAULT));
+    Handle space(H5Dget_space(ds.get()));
+    hsize_t dims[1] = {0}, max[1] = {0};
+    if (ds.valid() && H5Sget_simple_extent_ndims(space.get()) == 1 &&
+        H5Sget_simple_extent_dims(space.get(), dims, max) == 1 && dims[0] == kept && max[0] == H5S_UNLIMITED) {
+      if (kept == data.size()) return;
+      const hsize_t rows[1] = {data.size()}, start[1] = {kept}, count[1] = {data.size() - kept};
+      if (H5Dset_extent(ds.get(), rows) < 0) throw RunError(where(path) + "cannot extend dataset");
+      Handle file_space(H5Dget_space(ds.get()));
+      Handle memory(H5Screate_simple(1, count, nullptr));
+      if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+          H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, memory.get(), file_space.get(), H5P_DEFAULT, data.data() + kept) < 0)
+        throw RunError(where(path) + "cannot write dataset");
+      return;
+    }
+  }
+  ensure_group(parent_of(path));
+  remove(path);
+  const hsize_t rows[1] = {data.size()}, max[1] = {H5S_UNLIMITED}, chunk[1] = {256};
+  Handle space(H5Screate_simple(1, rows, max));
+  Handle dcpl = dataset_creation_plist();
+  H5Pset_chunk(dcpl.get(), 1, chunk);
+  Handle ds(H5Dcreate2(id(), path.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
+  if (!ds.valid()) throw RunError(where(path) + "cannot create dataset");
+  if (!data.empty() && H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw RunError(where(path) + "cannot write dataset");
+  ds.reset();
+  set_attr(path, "unit", unit);
+}
+
 void File::write_strings(const std::string& path, const std::vector<std::string>& data) {
   ensure_group(parent_of(path));
   remove(path);

@@ -81,6 +81,15 @@ class File {
   void write(const std::string& path, const std::vector<std::uint64_t>& data, const Shape& shape,
              const std::string& unit = "1");
   void write_strings(const std::string& path, const std::vector<std::string>& data);
+  // Writes `data` over an existing 1-D dataset of its length and type, in place; false (nothing
+  // written) when there is none such.
+  bool overwrite(const std::string& path, const std::vector<double>& data);
+  bool overwrite(const std::string& path, const std::vector<std::int64_t>& data);
+  // A 1-D column that grows (a series): chunked, extendible. When `path` is such a dataset of
+  // exactly `kept` rows, those are taken to be data[0, kept) and only the rest is written;
+  // otherwise the dataset is made anew from all of `data` (attribute unit).
+  void write_growing(const std::string& path, const std::vector<double>& data, std::size_t kept,
+                     const std::string& unit);
 
   // Reads a dataset, checking its shape against `expected` (any = free dimension) and, for
   // floating data, that every value is finite unless allow_nonfinite. The actual shape is
