@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include <fcntl.h>
@@ -462,16 +463,22 @@ void CheckpointWriter::write_series(const std::string& name, const Series& s) {
     throw RunError(target().string() + ": " + base + ": names, units and columns differ in number");
   for (std::size_t i = 0; i < s.names.size(); ++i)
     if (s.columns[i].size() != s.rows()) throw RunError(target().string() + ": " + base + ": columns of unequal length");
-  // The stages' series only grow: rows this writer wrote before are written again only when
-  // they changed (a long run's series, rewritten whole with each snapshot, made appending to a
-  // checkpoint of many snapshots slow down with their number, docs/reliability.md).
+  // The stages' series only grow: a series this writer wrote before, with the same columns, at
+  // least as many rows and the same last row as then (bitwise, NaN included), is taken to start
+  // with the rows written then, and only the new rows are added (rewritten whole with each
+  // snapshot, a long run's series made the file grow by it per snapshot, docs/reliability.md).
   std::size_t kept = 0;
-  if (const auto it = written_series_.find(name);
-      it != written_series_.end() && it->second.names == s.names && it->second.units == s.units &&
-      it->second.rows() <= s.rows()) {
-    kept = it->second.rows();
-    for (std::size_t i = 0; i < s.names.size() && kept > 0; ++i)
-      if (!std::equal(it->second.columns[i].begin(), it->second.columns[i].end(), s.columns[i].begin())) kept = 0;
+  const auto row = [&](std::size_t r) {
+    std::vector<double> v;
+    for (const auto& c : s.columns) v.push_back(c[r]);
+    return v;
+  };
+  if (const auto it = written_series_.find(name); it != written_series_.end()) {
+    const WrittenSeries& w = it->second;
+    if (w.names == s.names && w.units == s.units && w.rows > 0 && w.rows <= s.rows()) {
+      const std::vector<double> then = row(w.rows - 1);
+      if (std::memcmp(then.data(), w.last_row.data(), then.size() * sizeof(double)) == 0) kept = w.rows;
+    }
   }
   apply([s, base, kept](h5::File& f) {
     if (kept == 0) f.remove(base);
@@ -479,7 +486,7 @@ void CheckpointWriter::write_series(const std::string& name, const Series& s) {
     for (std::size_t i = 0; i < s.names.size(); ++i) f.write_growing(base + "/" + s.names[i], s.columns[i], kept, s.units[i]);
     f.set_attr(base, "columns", s.names);
   });
-  written_series_[name] = s;
+  written_series_[name] = {s.names, s.units, s.rows(), s.rows() > 0 ? row(s.rows() - 1) : std::vector<double>{}};
 }
 
 void CheckpointWriter::write_state(const std::string& solver, const SolverState& st) {

@@ -156,7 +156,12 @@ class CheckpointWriter {
   std::int64_t partial_last_step_ = -1;  // ... and the last one the .partial holds
   std::string failed_;                 // once a write failed: the message every call throws
   int lock_fd_ = -1;                   // holds lock_temporary()'s flock
-  std::map<std::string, Series> written_series_;  // the last of each series written
+  struct WrittenSeries {
+    std::vector<std::string> names, units;
+    std::size_t rows = 0;
+    std::vector<double> last_row;
+  };
+  std::map<std::string, WrittenSeries> written_series_;  // what write_series() wrote last, by name
 };
 
 struct StepInfo {
