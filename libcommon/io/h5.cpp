@@ -211,11 +211,16 @@ std::vector<std::string> File::children(const std::string& group_path) const {
   if (!is_group(group_path)) return names;
   Handle g(H5Gopen2(id(), group_path.c_str(), H5P_DEFAULT));
   H5G_info_t info;
-  H5Gget_info(g.get(), &info);
+  // A corrupted group (fuzz_checkpoint found one: corpus/checkpoint/link-name-unreadable) gives
+  // an error here, not a name length.
+  if (!g.valid() || H5Gget_info(g.get(), &info) < 0)
+    throw InputError(where(group_path) + "cannot read the group (a corrupted file?)");
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     const ssize_t len = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (len < 0) throw InputError(where(group_path) + "cannot read the name of member " + std::to_string(i) + " (a corrupted file?)");
     std::string name(static_cast<std::size_t>(len), '\0');
-    H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT);
+    if (H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT) < 0)
+      throw InputError(where(group_path) + "cannot read the name of member " + std::to_string(i) + " (a corrupted file?)");
     names.push_back(name);
   }
   return names;
