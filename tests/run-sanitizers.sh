@@ -49,7 +49,9 @@ cmake --build "$top/build-asan" -j "$jobs"
 heavy='^(Cases/SphLatticeAtRest\.DisplacementGrowsAtTheRateOfTheLinearAnalysis/3D_.*|SphDamBreak\..*'
 heavy+='|SphHydrostatic\.MidDepthPressureIsRhoGD|SphInterrupt\.SigintKeepsTheSnapshotsAndTheResumeEqualsAnUninterruptedRun'
 heavy+='|HeatingRun\.EnergyBalanceAndControlTracking|Cases/SphHydrostaticTankAtRest\..*/(1|1\.1|1\.38|1\.5|1\.7|2))$'
-(cd "$top/build-asan" && ctest --output-on-failure -j "$jobs" --timeout 1800 -LE pipeline -E "$heavy")
+# The reliability label too: about 75 tool runs each, timed by the wall clock; the writer code
+# they drive runs under the sanitizers in the checkpoint and resume tests.
+(cd "$top/build-asan" && ctest --output-on-failure -j "$jobs" --timeout 1800 -LE 'pipeline|reliability' -E "$heavy")
 fail_on_reports "$reports"
 
 echo "== fuzzing: build-fuzz (clang, libFuzzer, ${fuzz_seconds} s per target)" >&2
@@ -67,7 +69,9 @@ for t in "${targets[@]}"; do
   mode=()
   # libhdf5 1.10.8 (Debian 12) loops for ever on some corrupted files (tests/fuzz/hangs/checkpoint,
   # docs/reliability.md): in a child process per batch, a hang of the checkpoint target is logged
-  # and the run goes on, while a crash or sanitizer report still ends it.
+  # and the run goes on, while a crash or sanitizer report still ends it. It also crashes on some
+  # (tests/fuzz/libhdf5-crashes): this target's run can end on libhdf5's crash, which is why
+  # this script is not in CI yet.
   if [ "$t" = checkpoint ]; then mode=(-fork=1 -ignore_timeouts=1 -ignore_ooms=0 -ignore_crashes=0); fi
   # Reports go to stderr here: libFuzzer saves the input that caused one in $findings.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
