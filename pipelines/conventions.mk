@@ -42,6 +42,15 @@ $(2) || { status=$$?; after=$$(stat -c %i $(1) 2>/dev/null || true); \
   fi; exit $$status; }
 endef
 
+# $(call run-resumable-stage,OUTPUT,COMMAND[,STOPPED]): run-stage for a stage that --resume
+# continues (solidus-heat, solidus-sph). A run of it that was killed (SIGKILL: the
+# out-of-memory killer, a batch system's limit, a lost node; or a full disk) leaves
+# OUTPUT.partial, complete up to its last snapshot: the recipe continues it, and runs the
+# stage from the start only when the tool refuses to (exit 2: the options changed since).
+# With STOPPED (a resume-<stage> target), it continues the newer of STOPPED and OUTPUT.partial,
+# and fails when there is neither. pipelines/continue-stage.sh does it.
+run-resumable-stage = $(call run-stage,$(1),$(TOP)/pipelines/continue-stage.sh $(if $(3),--stopped $(3) )$(1) $(2))
+
 # $(call merge-csv,OUTPUT,FILES): the rows of the CSV files FILES under the first one's header,
 # written to a temporary file renamed onto OUTPUT (a sweep's table from its points' rows).
 merge-csv = awk 'FNR == 1 && NR != 1 { next } { print }' $(2) > $(1).tmp && mv -f $(1).tmp $(1)

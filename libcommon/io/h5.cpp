@@ -123,11 +123,20 @@ std::string shape_to_string(const Shape& s) {
   return o.str();
 }
 
-File File::create(const fs::path& path) {
+namespace {
+Handle access_list(bool file_locking) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  if (!file_locking) H5Pset_file_locking(fapl.get(), 0, 1);
+  return fapl;
+}
+}  // namespace
+
+File File::create(const fs::path& path, bool file_locking) {
   silence_hdf5_errors();
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
   H5Pset_obj_track_times(fcpl.get(), 0);  // the root group's timestamps
-  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT);
+  const Handle fapl = access_list(file_locking);
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   if (id < 0) throw RunError(path.string() + ": cannot create HDF5 file");
   return File(Handle(id), path);
 }
@@ -142,12 +151,13 @@ File File::open_read(const fs::path& path) {
   return File(Handle(id), path);
 }
 
-File File::open_rw(const fs::path& path) {
+File File::open_rw(const fs::path& path, bool file_locking) {
   silence_hdf5_errors();
   require_regular_file(path, "an HDF5 checkpoint");
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw InputError(path.string() + ": not an HDF5 file (expected a Solidus checkpoint)");
-  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const Handle fapl = access_list(file_locking);
+  hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get());
   if (id < 0) throw InputError(path.string() + ": cannot open HDF5 file for writing");
   return File(Handle(id), path);
 }
@@ -201,11 +211,16 @@ std::vector<std::string> File::children(const std::string& group_path) const {
   if (!is_group(group_path)) return names;
   Handle g(H5Gopen2(id(), group_path.c_str(), H5P_DEFAULT));
   H5G_info_t info;
-  H5Gget_info(g.get(), &info);
+  // A corrupted group (fuzz_checkpoint found one: corpus/checkpoint/link-name-unreadable) gives
+  // an error here, not a name length.
+  if (!g.valid() || H5Gget_info(g.get(), &info) < 0)
+    throw InputError(where(group_path) + "cannot read the group (a corrupted file?)");
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     const ssize_t len = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (len < 0) throw InputError(where(group_path) + "cannot read the name of member " + std::to_string(i) + " (a corrupted file?)");
     std::string name(static_cast<std::size_t>(len), '\0');
-    H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT);
+    if (H5Lget_name_by_idx(g.get(), ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT) < 0)
+      throw InputError(where(group_path) + "cannot read the name of member " + std::to_string(i) + " (a corrupted file?)");
     names.push_back(name);
   }
   return names;
@@ -243,6 +258,60 @@ void File::write(const std::string& p, const std::vector<std::int64_t>& d, const
 void File::write(const std::string& p, const std::vector<std::int32_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
 void File::write(const std::string& p, const std::vector<std::int8_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
 void File::write(const std::string& p, const std::vector<std::uint64_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
+
+namespace {
+template <class T>
+bool overwrite_impl(File& f, const std::string& path, const std::vector<T>& data) {
+  if (!f.exists(path) || f.is_group(path)) return false;
+  Handle ds(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) return false;
+  Handle space(H5Dget_space(ds.get()));
+  Handle type(H5Dget_type(ds.get()));
+  hsize_t dims[1] = {0};
+  if (H5Sget_simple_extent_ndims(space.get()) != 1 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 1 ||
+      dims[0] != data.size() || H5Tequal(type.get(), native_type<T>()) <= 0)
+    return false;
+  if (!data.empty() && H5Dwrite(ds.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw RunError(f.where(path) + "cannot write dataset");
+  return true;
+}
+}  // namespace
+
+bool File::overwrite(const std::string& p, const std::vector<double>& d) { return overwrite_impl(*this, p, d); }
+bool File::overwrite(const std::string& p, const std::vector<std::int64_t>& d) { return overwrite_impl(*this, p, d); }
+
+void File::write_growing(const std::string& path, const std::vector<double>& data, std::size_t kept,
+                         const std::string& unit) {
+  if (kept > 0 && kept <= data.size() && exists(path) && !is_group(path)) {
+    Handle ds(H5Dopen2(id(), path.c_str(), H5P_DEFAULT));
+    Handle space(H5Dget_space(ds.get()));
+    hsize_t dims[1] = {0}, max[1] = {0};
+    if (ds.valid() && H5Sget_simple_extent_ndims(space.get()) == 1 &&
+        H5Sget_simple_extent_dims(space.get(), dims, max) == 1 && dims[0] == kept && max[0] == H5S_UNLIMITED) {
+      if (kept == data.size()) return;
+      const hsize_t rows[1] = {data.size()}, start[1] = {kept}, count[1] = {data.size() - kept};
+      if (H5Dset_extent(ds.get(), rows) < 0) throw RunError(where(path) + "cannot extend dataset");
+      Handle file_space(H5Dget_space(ds.get()));
+      Handle memory(H5Screate_simple(1, count, nullptr));
+      if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0 ||
+          H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, memory.get(), file_space.get(), H5P_DEFAULT, data.data() + kept) < 0)
+        throw RunError(where(path) + "cannot write dataset");
+      return;
+    }
+  }
+  ensure_group(parent_of(path));
+  remove(path);
+  const hsize_t rows[1] = {data.size()}, max[1] = {H5S_UNLIMITED}, chunk[1] = {256};
+  Handle space(H5Screate_simple(1, rows, max));
+  Handle dcpl = dataset_creation_plist();
+  H5Pset_chunk(dcpl.get(), 1, chunk);
+  Handle ds(H5Dcreate2(id(), path.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
+  if (!ds.valid()) throw RunError(where(path) + "cannot create dataset");
+  if (!data.empty() && H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+    throw RunError(where(path) + "cannot write dataset");
+  ds.reset();
+  set_attr(path, "unit", unit);
+}
 
 void File::write_strings(const std::string& path, const std::vector<std::string>& data) {
   ensure_group(parent_of(path));

@@ -44,12 +44,13 @@ std::string shape_to_string(const Shape& s);
 
 class File {
  public:
-  // Creates (truncates) a file for writing.
-  static File create(const std::filesystem::path& path);
+  // Creates (truncates) a file for writing. `file_locking` false: without libhdf5's flock on it
+  // (io::CheckpointWriter locks its files itself, and a reader's shared lock must not stop it).
+  static File create(const std::filesystem::path& path, bool file_locking = true);
   // Opens read-only; InputError if missing or not HDF5.
   static File open_read(const std::filesystem::path& path);
   // Opens read-write (append a snapshot to an unfinished output).
-  static File open_rw(const std::filesystem::path& path);
+  static File open_rw(const std::filesystem::path& path, bool file_locking = true);
 
   const std::filesystem::path& path() const { return path_; }
   hid_t id() const { return handle_.get(); }
@@ -80,6 +81,15 @@ class File {
   void write(const std::string& path, const std::vector<std::uint64_t>& data, const Shape& shape,
              const std::string& unit = "1");
   void write_strings(const std::string& path, const std::vector<std::string>& data);
+  // Writes `data` over an existing 1-D dataset of its length and type, in place; false (nothing
+  // written) when there is none such.
+  bool overwrite(const std::string& path, const std::vector<double>& data);
+  bool overwrite(const std::string& path, const std::vector<std::int64_t>& data);
+  // A 1-D column that grows (a series): chunked, extendible. When `path` is such a dataset of
+  // exactly `kept` rows, those are taken to be data[0, kept) and only the rest is written;
+  // otherwise the dataset is made anew from all of `data` (attribute unit).
+  void write_growing(const std::string& path, const std::vector<double>& data, std::size_t kept,
+                     const std::string& unit);
 
   // Reads a dataset, checking its shape against `expected` (any = free dimension) and, for
   // floating data, that every value is finite unless allow_nonfinite. The actual shape is

@@ -10,7 +10,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 stamp() { stat -c %y "$1"; }
 # interrupt_stage SIGNAL OUTPUT LOG COMMAND...: runs COMMAND (a make that runs the stage writing
 # OUTPUT) in the background in a process group of its own, as a shell's foreground job has;
-# sends SIGNAL to that group once the tool's temporary output (.NAME.*.tmp beside OUTPUT) has
+# sends SIGNAL to that group once the tool's temporary output (.NAME.tmp beside OUTPUT) has
 # appeared and 0.3 s more; fails when make then exits 0; and waits until OUTPUT.stopped is in
 # place and the temporary file gone (make may exit before its recipe has moved the tool's
 # checkpoint: wait for that, as a user at the prompt would see it).
@@ -18,7 +18,7 @@ interrupt_stage() {
   local signal=$1 output=$2 log=$3 job
   shift 3
   local tmp
-  tmp="$(dirname "$output")/.$(basename "$output").*.tmp"
+  tmp="$(dirname "$output")/.$(basename "$output").tmp"
   set -m
   "$@" > "$log" 2>&1 &
   job=$!
