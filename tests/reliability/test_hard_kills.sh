@@ -119,8 +119,8 @@ kill_points() {  # kill_points STAGE CASES MAX ARGS...
 
 random_kills heat 11 "${heat[@]}"
 random_kills sph 11 "${sph[@]}"
-kill_points heat 4 300 "${heat[@]}"
-kill_points sph 4 200 "${sph[@]}"
+kill_points heat 8 300 "${heat[@]}"
+kill_points sph 8 200 "${sph[@]}"
 
 # A new run to an output whose .partial a killed run left says so, and replaces it.
 out=$work/replace.h5
@@ -134,6 +134,8 @@ finished "$out" "$work/heat-ref.h5"
 for k in "${!count[@]}"; do echo "$k: ${count[$k]}"; done | sort
 resumed=0
 for k in "${!count[@]}"; do [[ $k == *"resumed from .partial" || $k == *"resumed again" ]] && resumed=$(( resumed + count[$k] )); done
-# The test is about resuming: 20 of its 35 or so kills at least must have left a .partial.
+# The test is about resuming: 20 of its 45 or so kills at least must have left a .partial (the 16
+# kill points do, but for one past the end; random kills that land after a run under a load that
+# differs from its reference run's finish first, which made 20 of 37 a flaky bound).
 [ "$resumed" -ge 20 ] || fail "only $resumed of the kills were resumed from a .partial"
 echo "pass: $resumed kills resumed from a .partial, every run equal to the uninterrupted one"

@@ -113,7 +113,7 @@ TEST(SphStefan, FrontWithinTwoPercentAtTheDefaultResolutionAndErrorsFallWithRefi
       EXPECT_LT(std::fabs(error), previous_front);
       EXPECT_LT(r.worst_profile_K, previous_profile);
     }
-    if (dp == 0.125e-3) EXPECT_LT(std::fabs(error), 0.02);  // #20's criterion, at the default resolution
+    if (dp < 0.2e-3) EXPECT_LT(std::fabs(error), 0.02);  // #20's criterion, at the default resolution 0.125 mm
     previous_front = std::fabs(error);
     previous_profile = r.worst_profile_K;
   }
