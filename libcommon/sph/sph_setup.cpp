@@ -163,7 +163,9 @@ void set_up_solidification(const SphOptions& o, SphSetup& s, bool from_scene) {
                              format_g(beyond_tension_limit) + " Pa at --sound-speed " + format_g(o.sound_speed) + " m/s";
     if (o.cavitation_pressure != SphOptions{}.cavitation_pressure)
       throw InputError(what + ": raise the sound speed or the pressure");
-    std::fprintf(stderr, "solidus-sph: note: %s: no void opens (raise the sound speed for shrinkage porosity)\n", what.c_str());
+    // A material that does not shrink on freezing opens no void whatever the pressure: no note.
+    if (ph.shrinkage && mat.density(mat.solidus) > mat.density(mat.liquidus))
+      std::fprintf(stderr, "solidus-sph: note: %s: no void opens (raise the sound speed for shrinkage porosity)\n", what.c_str());
   }
 }
 
