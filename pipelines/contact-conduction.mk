@@ -27,6 +27,7 @@ MATERIAL := $(TOP)/cases/materials/c45.csv
 .PHONY: all
 all: errors
 SPH  := $(BIN)/solidus-sph/solidus-sph
+INFO := $(BIN)/solidus-info/solidus-info
 ROW_STUDY := contact_conduction
 ROW_DEPS  := $(STUDY_BASE) $(addprefix $(STUDIES)/,contact_conduction.py material_table.py accuracy_chart.py study_options.py)
 include $(dir $(THIS_MAKEFILE))fem-stages.mk
@@ -74,9 +75,10 @@ restart-from-sph:
 	$(MAKE) -f $(THIS_MAKEFILE) all
 
 # The sweeps' SPH points (the FEM ones: fem-stages.mk). A point's .wall is written when its run
-# succeeds.
-$(OUT)/sweep/sph-%.h5: $(CASE)/sph.ini $(MATERIAL) $(SPH) | $(OUT)/sweep
-	$(TIMED) $@.wall $(SPH) --quiet --config $(CASE)/sph.ini --material $(MATERIAL) --threads 1 \
+# succeeds or the blow-up guard stops it (a temperature runaway at a thermal-dt-factor past the
+# explicit limit: a point that diverged, marked so in the table).
+$(OUT)/sweep/sph-%.h5: $(CASE)/sph.ini $(MATERIAL) $(SPH) $(INFO) | $(OUT)/sweep
+	$(TIMED) --keep-guard-stop $(INFO) $@.wall $(SPH) --quiet --config $(CASE)/sph.ini --material $(MATERIAL) --threads 1 \
 	  --dp $(call setting,dp,$*) --thermal-dt-factor $(call setting,C,$*) \
 	  $(if $(call setting,h,$*),--h-factor $(call setting,h,$*)) --output $@
 

@@ -31,10 +31,11 @@ std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& 
                                   double time) {
   const std::size_t n = p.size();
   // Find the first offender of each kind in parallel (min index: order-independent).
-  std::size_t bad_finite = n, bad_density = n, bad_domain = n;
+  std::size_t bad_finite = n, bad_density = n, bad_domain = n, bad_temperature = n;
+  const bool heat = g.temperature_lo <= g.temperature_hi;
   // The band is each particle's own: solidification gives the solid a reference density of its own.
   const double lo_factor = 1.0 - g.max_density_deviation, hi_factor = 1.0 + g.max_density_deviation;
-#pragma omp parallel for schedule(static) reduction(min : bad_finite, bad_density, bad_domain)
+#pragma omp parallel for schedule(static) reduction(min : bad_finite, bad_density, bad_domain, bad_temperature)
   for (std::size_t i = 0; i < n; ++i) {
     const bool finite = std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.z[i]) &&
                         std::isfinite(p.vx[i]) && std::isfinite(p.vy[i]) &&
@@ -45,6 +46,9 @@ std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& 
     }
     if (p.rho[i] < p.rho_ref[i] * lo_factor || p.rho[i] > p.rho_ref[i] * hi_factor) bad_density = std::min(bad_density, i);
     if (!g.domain.contains(p.x[i], p.y[i], p.z[i], g.dim)) bad_domain = std::min(bad_domain, i);
+    // Written so that a NaN temperature fails it too.
+    if (heat && !(p.temperature[i] >= g.temperature_lo && p.temperature[i] <= g.temperature_hi))
+      bad_temperature = std::min(bad_temperature, i);
   }
   if (bad_finite < n)
     return BlowUp{"non-finite state", "blow-up: non-finite position, velocity or density: " +
@@ -64,6 +68,13 @@ std::optional<BlowUp> check_state(const ParticleArrays& p, const GuardSettings& 
                       (g.dim == 3 ? " x [" + fmt("%g", g.domain.lo[2]) + ", " + fmt("%g", g.domain.hi[2]) + "]"
                                   : std::string()) +
                       " m (--domain)"};
+  if (bad_temperature < n)
+    return BlowUp{"temperature runaway",
+                  "blow-up: temperature runaway: " + where(p, bad_temperature, step, time) + " has temperature " +
+                      fmt("%.6g", p.temperature[bad_temperature]) + " K, outside [" + fmt("%.6g", g.temperature_lo) +
+                      ", " + fmt("%.6g", g.temperature_hi) +
+                      "] K, the initial range widened by 1 % and 1 K (conduction cannot leave it: is "
+                      "--thermal-dt-factor too large?)"};
   return std::nullopt;
 }
 

@@ -3,7 +3,9 @@
 /// garbage: a non-finite position, velocity or density; a density outside a band around the
 /// reference (weakly compressible flow keeps |rho/rho_ref - 1| near 1 %, so a large excursion
 /// means the time step or the sound speed is wrong); a particle leaving the domain box; the
-/// time step collapsing below a floor.
+/// time step collapsing below a floor; with heat, a temperature leaving the band of the initial
+/// temperatures (conduction alone keeps every temperature within them: the maximum principle,
+/// which an explicit enthalpy step past its stability limit breaks first).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,10 +19,13 @@ struct GuardSettings {
   double dt_floor = 1e-9;              // s
   Box domain;
   int dim = 3;
+  // Heat on: [lo, hi] K, the initial temperatures' range widened by 1 % of it and 1 K (rounding,
+  // and the enthalpy method's latent step); lo > hi: not checked.
+  double temperature_lo = 1.0, temperature_hi = 0.0;
 };
 
 struct BlowUp {
-  std::string criterion;  // "non-finite state", "density runaway", "particle left the domain", "time step collapse"
+  std::string criterion;  // "non-finite state", "density runaway", "particle left the domain", "time step collapse", "temperature runaway"
   std::string message;    // one line: criterion, particle id, position, step, time
 };
 

@@ -208,6 +208,14 @@ void set_up_heat(const SphOptions& o, SphSetup& s, bool from_scene) {
   }
   for (std::size_t i = 0; i < p.size(); ++i)
     p.enthalpy[i] = (p.kind[i] == Kind::fluid ? heat.fluid : heat.wall).enthalpy->enthalpy(p.temperature[i]);
+  // The guard's band: the initial temperatures (also on a resume, whose setup starts from the
+  // scene or seed before the state replaces the particles: the band is the same).
+  const auto [t_lo, t_hi] = std::minmax_element(p.temperature.begin(), p.temperature.end());
+  if (t_lo != p.temperature.end()) {
+    const double margin = 0.01 * (*t_hi - *t_lo) + 1.0;
+    s.settings.guard.temperature_lo = *t_lo - margin;
+    s.settings.guard.temperature_hi = *t_hi + margin;
+  }
   set_up_solidification(o, s, from_scene);
 }
 

@@ -181,7 +181,9 @@ def chart(args):
     defaults = {"SPH": (value("sph.ini", "dp"), value("sph.ini", "thermal-dt-factor")),
                 "FEM": (value("mesh.ini", "element-size"), value("heat.ini", "dt"))}
     for r in rows:
-        r["diverged"] = int(not math.isfinite(r["error_K"]) or r["overshoot_K"] > 0.01 * JUMP[r["method"]])
+        # Stopped by the blow-up guard (a temperature runaway), or left the initial range by 1 %.
+        r["diverged"] = int(str(r["status"]).startswith("stopped:") or not math.isfinite(r["error_K"])
+                            or r["overshoot_K"] > 0.01 * JUMP[r["method"]])
     for r in rows:
         d = defaults[r["method"]]
         other_h = r["method"] == "SPH" and not math.isclose(r["h_factor"], h_case)

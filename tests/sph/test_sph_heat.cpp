@@ -14,6 +14,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/error.hpp"
 #include "io/checkpoint.hpp"
 #include "sph_test_support.hpp"
 #include "test_support.hpp"
@@ -326,4 +327,33 @@ TEST(SphHeat, ProbesReadTheInterfaceAndTheBodies) {
   EXPECT_NEAR(hot, t1, 1e-6 * (t1 - t2));
   EXPECT_TRUE(std::isnan(series.column("probe_air").back()));
   EXPECT_EQ(series.units[std::size_t(std::find(series.names.begin(), series.names.end(), "probe_hot") - series.names.begin())], "K");
+}
+
+// The guard's temperature band: conduction alone keeps every temperature within the initial ones
+// (the maximum principle); an enthalpy step past its explicit limit (--thermal-dt-factor 0.6,
+// where 0.2 is stable: docs/verification/contact-conduction.md) leaves them within a few steps,
+// and the run stops itself naming the criterion, its last snapshot within the band.
+TEST(SphHeat, GuardStopsATemperatureRunawayAndKeepsTheLastGoodSnapshot) {
+  solidus::test::TempDir dir;
+  const auto material = write_material(dir / "liquid.csv", 300.0, 300.0);
+  SphOptions o = two_blocks(material, 12, 6, dir / "runaway.h5");
+  o.flow = false;
+  o.thermal_dt_factor = 0.6;
+  o.end_time = 1.0;
+  o.snapshot_every = 1;
+  std::string message;
+  try {
+    run_sph(o, sphtest::quiet_context());
+    FAIL() << "the run should have been stopped";
+  } catch (const RunError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("temperature runaway"), std::string::npos) << message;
+  io::CheckpointReader r(o.output, {io::Stage::sph});
+  EXPECT_EQ(r.status().rfind("stopped: temperature runaway", 0), 0u) << r.status();
+  const auto p = r.read_particles(r.resolve_step(-1), "fluid");
+  for (const double t : p.temperature) {
+    EXPECT_GE(t, 1520.0 + kelvin - 1.6);  // 1 % of the 60 K span and 1 K
+    EXPECT_LE(t, 1580.0 + kelvin + 1.6);
+  }
 }
