@@ -23,7 +23,8 @@ target_link_libraries(test_sph PRIVATE solidus_sph GTest::gtest_main)
 # interFoam front (pipelines/solidus_studies/dam_break_openfoam.py writes it).
 target_compile_definitions(test_sph PRIVATE SOLIDUS_SPH_EXE="$<TARGET_FILE:solidus-sph>"
                            SOLIDUS_FIGURES_DIR="${PROJECT_SOURCE_DIR}/docs/figures"
-                           SOLIDUS_STEFAN_FILE="${PROJECT_SOURCE_DIR}/cases/materials/stefan-steel.csv")
+                           SOLIDUS_STEFAN_FILE="${PROJECT_SOURCE_DIR}/cases/materials/stefan-steel.csv"
+                           SOLIDUS_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 add_dependencies(test_sph solidus-sph)
 # Passive OpenMP waiting: on a machine shared by several builds, spinning threads at the
 # step loop's barriers cost 10x (measured); results do not depend on it.

@@ -11,6 +11,19 @@
 
 namespace solidus::sph::sphtest {
 
+/// The options of a case file (cases/<case>/<name>.ini, as `solidus-sph --config` reads it), with
+/// `out` as the output: a test then runs the scene users run, not a copy of it.
+inline SphOptions case_options(const std::filesystem::path& ini, const std::filesystem::path& out) {
+  SphOptions o;
+  CLI::App app;
+  app.set_config("--config");
+  add_sph_options(app, o);
+  const std::string config = ini.string(), output = out.string();
+  const char* argv[] = {"solidus-sph", "--config", config.c_str(), "--output", output.c_str()};
+  app.parse(5, argv);
+  return o;
+}
+
 inline cli::ToolContext quiet_context() {
   cli::ToolContext c;
   c.tool = "solidus-sph";

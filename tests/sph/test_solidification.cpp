@@ -134,40 +134,21 @@ TEST(SphSolidification, ClosedBoxShrinksToTheSolidVolumeWithItsVoidWhereTheLastL
 
 namespace {
 
-// Two liquid halves at 1580 and 1520 C in a tank of conducting walls at 1500 C, under gravity, of
-// a constant-density liquid (nothing drives a flow once it has settled).
-SphOptions settling_tank(const std::filesystem::path& out) {
-  SphOptions o;
-  o.dimension = 2;
-  o.dp = 0.004;
-  o.h_factor = 1.5;
-  o.fluid_blocks = {"0 0 0.02 0.032", "0.02 0 0.04 0.032"};
-  o.block_temperatures_C = {1580.0, 1520.0};
-  o.wall_temperature_C = 1500.0;
-  o.boundary_tanks = {"0 0 0.04 0.04"};
-  o.sound_speed = 5.0;
-  o.end_time = 1.5;
-  o.snapshot_interval = 0.25;
-  o.output = out;
-  o.threads = 1;
-  return o;
-}
+// cases/settling-tank: two liquid halves at 1580 and 1520 C in a tank of conducting walls at
+// 1500 C, under gravity, of a constant-density liquid (nothing drives a flow once it has settled).
+const std::filesystem::path settling_case = std::filesystem::path(SOLIDUS_CASES_DIR) / "settling-tank";
 
-std::filesystem::path constant_density_liquid(const std::filesystem::path& file) {
-  std::ofstream(file) << "name = test liquid\nsolidus [degC] = 1350\nliquidus [degC] = 1400\n"
-                         "latent_heat [J/kg] = 250000\ncp_solid [J/(kg*K)] = 700\ncp_liquid [J/(kg*K)] = 700\n"
-                         "T [degC], k [W/(m*K)], cp [J/(kg*K)], rho [kg/m^3], mu [Pa*s]\n"
-                         "1500, 200, 700, 7000, 5e-3\n1600, 400, 700, 7000, 5e-3\n";
-  return file;
+SphOptions settling_tank(const std::filesystem::path& out) {
+  SphOptions o = sphtest::case_options(settling_case / "settling-tank.ini", out);
+  o.material = settling_case / "liquid.csv";
+  return o;
 }
 
 }  // namespace
 
 TEST(SphSolidification, HeatOnlyStepsAtRestGiveTheFullPhysicsTemperatures) {
   solidus::test::TempDir dir;
-  const auto material = constant_density_liquid(dir / "liquid.csv");
   SphOptions full = settling_tank(dir / "full.h5");
-  full.material = material;
   SphOptions rest = full;
   rest.output = dir / "rest.h5";
   // Resting at 0.1 mm/s: the settling flow then carries heat 0.1 mm a second at most, 1/40 dp.
@@ -199,7 +180,6 @@ TEST(SphSolidification, HeatOnlyStepsAtRestGiveTheFullPhysicsTemperatures) {
 TEST(SphSolidification, ResumeAcrossTheRegimeSwitchIsBitwise) {
   solidus::test::TempDir dir;
   SphOptions o = settling_tank(dir / "whole.h5");
-  o.material = constant_density_liquid(dir / "liquid.csv");
   o.rest_speed = 1e-4;
   o.snapshot_interval = 0.0;
   o.snapshot_every = 25;
