@@ -8,6 +8,7 @@
 #   make -f pipelines/charts.mk dam-break-sensitivity  # a/40 with alpha, c0, h, kernel, integrator, diffusion varied
 #   make -f pipelines/charts.mk dam-break-openfoam  # the 2D dam break by interFoam (volume of fluid), 3 grids, 2 wall conditions
 #   make -f pipelines/charts.mk sph-studies  # the SPH criteria not met, as studies (tests/sph DISABLED_*): runs/sph-studies.log
+#   make -f pipelines/charts.mk hybrid-gleeble  # the Gleeble scene's solidification: H(T) models, heat alone, c0 10 m/s (~35 min)
 #   make -f pipelines/charts.mk heat-only  # model reduction: heat-only stepping at rest, steps saved against temperature error
 #   make -f pipelines/charts.mk stefan     # two-phase Stefan by solidus-sph and solidus-heat: front error against wall time
 #   make -j2 -f pipelines/charts.mk contact-conduction  # accuracy against cost, SPH and FEM, two C45 blocks in contact
@@ -54,9 +55,10 @@ DAM_READERS := $(addprefix $(STUDIES)/,__init__.py checkpoint_input.py study_opt
 DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
 .PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-        contact-conduction transient-cylinder stability-map charts-smoke stefan heat-only solidification-stability
+        contact-conduction transient-cylinder stability-map charts-smoke stefan heat-only solidification-stability \
+        hybrid-gleeble
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-     contact-conduction transient-cylinder stability-map stefan heat-only solidification-stability
+     contact-conduction transient-cylinder stability-map stefan heat-only solidification-stability hybrid-gleeble
 charts-smoke: contact-conduction transient-cylinder stability-map solidification-stability
 # The pictures (pipelines/pictures.mk: ParaView renders of the checkpoints) join `all` where
 # pvbatch is installed (pipelines/setup-debian.sh --paraview); `make pictures` says so where not.
@@ -127,6 +129,41 @@ $(FIG)/stefan-accuracy.png: $(addprefix $(STUDIES)/,__init__.py stefan_accuracy.
                             $(TOP)/cases/materials/stefan-steel.csv \
                             $(addprefix $(BIN)/,solidus-sph/solidus-sph solidus-heat/solidus-heat solidus-mesh/solidus-mesh)
 	$(STUDY).stefan_accuracy --out $(RUNS)/stefan --figures $(FIG) --bin $(BIN)
+
+# The Gleeble C45 scene's hybrid solidification: the default pipeline's run (tabulated H(T)), the
+# same chain with the seed's H(T) (Eqs. 9-10) in every stage, and the cheaper model, heat alone
+# (--flow off: no flow, shrinkage or voids) on the default seed, and the fuller model the
+# default's sound speed reduces (10 m/s for 3: ~20 minutes); the chart and a table of the centre's
+# solidification time of each (docs/verification/hybrid-gleeble-c45.md).
+hybrid-gleeble: $(FIG)/hybrid_gleeble_c45.png
+GLEEBLE_VARIANTS := $(RUNS)/gleeble-c45-variants
+$(FIG)/hybrid_gleeble_c45.png: $(RUNS)/gleeble-c45/sph.h5 $(GLEEBLE_VARIANTS)/seed-model/sph.h5 \
+                               $(GLEEBLE_VARIANTS)/heat-alone.h5 $(GLEEBLE_VARIANTS)/sound-speed-10.h5 \
+                               $(STUDY_BASE) $(STUDIES)/gleeble_hybrid_chart.py $(STUDIES)/gleeble_hybrid_report.py
+	$(STUDY).gleeble_hybrid_chart --out $@ "tabulated H(T)=$(RUNS)/gleeble-c45/sph.h5" \
+	  "seed H(T)=$(GLEEBLE_VARIANTS)/seed-model/sph.h5" "heat alone, tabulated=$(GLEEBLE_VARIANTS)/heat-alone.h5" \
+	  "c0 10 m/s, tabulated=$(GLEEBLE_VARIANTS)/sound-speed-10.h5"
+$(RUNS)/gleeble-c45/sph.h5: FORCE
+	$(MAKE) -f $(TOP)/pipelines/gleeble-c45.mk OUT=$(RUNS)/gleeble-c45 sph
+# The seed's H(T): the case's parameters with enthalpy-model = seed in every stage that has it.
+$(GLEEBLE_VARIANTS)/seed-model/sph.h5: FORCE
+	mkdir -p $(GLEEBLE_VARIANTS)/seed-model-case
+	for f in mesh heat seed sph pores; do \
+	  sed '/^enthalpy-model *=/d' $(TOP)/cases/gleeble-c45/$$f.ini > $(GLEEBLE_VARIANTS)/seed-model-case/$$f.ini.new; \
+	  case $$f in heat|seed|sph) echo 'enthalpy-model = seed' >> $(GLEEBLE_VARIANTS)/seed-model-case/$$f.ini.new;; esac; \
+	  cmp -s $(GLEEBLE_VARIANTS)/seed-model-case/$$f.ini.new $(GLEEBLE_VARIANTS)/seed-model-case/$$f.ini || \
+	    mv $(GLEEBLE_VARIANTS)/seed-model-case/$$f.ini.new $(GLEEBLE_VARIANTS)/seed-model-case/$$f.ini; \
+	  rm -f $(GLEEBLE_VARIANTS)/seed-model-case/$$f.ini.new; \
+	done
+	$(MAKE) -f $(TOP)/pipelines/gleeble-c45.mk OUT=$(GLEEBLE_VARIANTS)/seed-model CASE=$(GLEEBLE_VARIANTS)/seed-model-case sph
+$(GLEEBLE_VARIANTS)/heat-alone.h5: $(RUNS)/gleeble-c45/sph.h5 $(TOP)/cases/gleeble-c45/sph.ini
+	mkdir -p $(@D)
+	$(BIN)/solidus-sph/solidus-sph -q --config $(TOP)/cases/gleeble-c45/sph.ini --material $(TOP)/cases/materials/c45.csv \
+	  --input $(RUNS)/gleeble-c45/seed.h5 --flow off --output $@
+$(GLEEBLE_VARIANTS)/sound-speed-10.h5: $(RUNS)/gleeble-c45/sph.h5 $(TOP)/cases/gleeble-c45/sph.ini
+	mkdir -p $(@D)
+	$(BIN)/solidus-sph/solidus-sph -q --config $(TOP)/cases/gleeble-c45/sph.ini --material $(TOP)/cases/materials/c45.csv \
+	  --input $(RUNS)/gleeble-c45/seed.h5 --sound-speed 10 --output $@
 
 heating: $(FIG)/heating_gleeble_c45.png
 $(FIG)/heating_gleeble_c45.png: $(RUNS)/gleeble-c45/heat.h5 \

@@ -5,11 +5,13 @@
 #   make -f pipelines/gleeble-c45.mk restart-from-heat
 #   make -f pipelines/gleeble-c45.mk resume-heat   # continue a heat stage that stopped
 #
+#   make -f pipelines/gleeble-c45.mk resume-sph    # continue a hybrid stage that stopped
+#
 # Each stage's output is a real file target whose prerequisites are the previous stage's
 # output, the tool binary and the stage's own parameters (cases/gleeble-c45/<stage>.ini), so
 # editing one stage's parameters re-runs that stage and what follows, nothing before it.
-# Today the chain is mesh -> heat -> seed; SPH solidification and pore extraction of this scene
-# join it with the hybrid FE-SPH stage (see docs/).
+# The chain: mesh -> heat -> seed -> sph (hybrid FE + SPH solidification, the current off)
+# -> pores, then report.txt: our figures beside the seed's and the experiment's.
 #
 # This file's own name, taken before any include: MAKEFILE_LIST grows with every include, so
 # $(lastword $(MAKEFILE_LIST)) in a recipe (expanded when it runs) names conventions.mk.
@@ -23,14 +25,20 @@ MATERIAL := $(TOP)/cases/materials/c45.csv
 MESH := $(BIN)/solidus-mesh/solidus-mesh
 HEAT := $(BIN)/solidus-heat/solidus-heat
 SEED := $(BIN)/solidus-seed/solidus-seed
+SPH  := $(BIN)/solidus-sph/solidus-sph
+PORES := $(BIN)/solidus-pores/solidus-pores
 INFO := $(BIN)/solidus-info/solidus-info
 
-.PHONY: all mesh heat seed summary clean restart-from-mesh restart-from-heat restart-from-seed resume-heat
-all: summary
+.PHONY: all mesh heat seed sph pores report summary clean restart-from-mesh restart-from-heat \
+        restart-from-seed restart-from-sph restart-from-pores resume-heat resume-sph
+all: summary report
 
 mesh: $(OUT)/mesh.h5
 heat: $(OUT)/heat.h5
 seed: $(OUT)/seed.h5
+sph: $(OUT)/sph.h5
+pores: $(OUT)/pores.h5
+report: $(OUT)/report.txt
 
 $(OUT):
 	mkdir -p $@
@@ -45,8 +53,24 @@ $(OUT)/heat.h5: $(OUT)/mesh.h5 $(CASE)/heat.ini $(MATERIAL) $(HEAT)
 $(OUT)/seed.h5: $(OUT)/heat.h5 $(CASE)/seed.ini $(MATERIAL) $(SEED)
 	$(SEED) --config $(CASE)/seed.ini --material $(MATERIAL) --input $< --output $@
 
-$(OUT)/summary.txt: $(OUT)/seed.h5 $(INFO)
-	$(INFO) $(OUT)/mesh.h5 $(OUT)/heat.h5 $(OUT)/seed.h5 > $@.tmp && mv $@.tmp $@
+# The hybrid stage: the seed checkpoint has the mesh, so solidus-sph solves the FE solid around
+# the particles. A killed run left sph.h5.partial: this continues it.
+$(OUT)/sph.h5: $(OUT)/seed.h5 $(CASE)/sph.ini $(MATERIAL) $(SPH)
+	$(call run-resumable-stage,$@,$(SPH) --config $(CASE)/sph.ini --material $(MATERIAL) --input $< --output $@)
+
+# The pores of the last (solidified) snapshot: pores.vdb (OpenVDB grids), pores.csv, pores.h5.
+$(OUT)/pores.h5: $(OUT)/sph.h5 $(CASE)/pores.ini $(MATERIAL) $(PORES)
+	$(PORES) --config $(CASE)/pores.ini --material $(MATERIAL) --input $< --output $(OUT)/pores.vdb \
+	  --table $(OUT)/pores.csv --summary $@
+
+$(OUT)/report.txt: $(OUT)/heat.h5 $(OUT)/sph.h5 $(OUT)/pores.h5 $(STUDY_BASE) $(STUDIES)/gleeble_hybrid_report.py
+	$(STUDY).gleeble_hybrid_report --heat $(OUT)/heat.h5 --sph $(OUT)/sph.h5 --pores $(OUT)/pores.h5 > $@.tmp && mv $@.tmp $@
+
+report: $(OUT)/report.txt
+	@cat $<
+
+$(OUT)/summary.txt: $(OUT)/pores.h5 $(INFO)
+	$(INFO) $(OUT)/mesh.h5 $(OUT)/heat.h5 $(OUT)/seed.h5 $(OUT)/sph.h5 $(OUT)/pores.h5 > $@.tmp && mv $@.tmp $@
 
 summary: $(OUT)/summary.txt
 	@cat $<
@@ -60,19 +84,31 @@ resume-heat:
 	  --input $(OUT)/mesh.h5 --output $(OUT)/heat.h5,$(OUT)/heat.h5.stopped)
 	rm -f $(OUT)/heat.h5.stopped
 
+resume-sph:
+	$(call run-resumable-stage,$(OUT)/sph.h5,$(SPH) --config $(CASE)/sph.ini --material $(MATERIAL) \
+	  --input $(OUT)/seed.h5 --output $(OUT)/sph.h5,$(OUT)/sph.h5.stopped)
+	rm -f $(OUT)/sph.h5.stopped
+
 # restart-from-<stage> deletes that stage's output and every later one, then makes all.
 # Deleting the stage's own file alone would do nothing: under .SECONDARY (conventions.mk) make
 # does not remake a missing intermediate file while what was made from it is still newer than
 # its other prerequisites. The rm stays on a line of its own: make runs a recipe line that
 # mentions $(MAKE) even under `make -n`, so `rm ... && $(MAKE) ...` would delete on a dry run.
+LATER_THAN_SEED := $(OUT)/sph.h5* $(OUT)/pores.* $(OUT)/report.txt $(OUT)/summary.txt
 restart-from-mesh:
-	rm -f $(OUT)/mesh.h5* $(OUT)/heat.h5* $(OUT)/seed.h5* $(OUT)/summary.txt
+	rm -f $(OUT)/mesh.h5* $(OUT)/heat.h5* $(OUT)/seed.h5* $(LATER_THAN_SEED)
 	$(MAKE) -f $(THIS_MAKEFILE) all
 restart-from-heat:
-	rm -f $(OUT)/heat.h5* $(OUT)/seed.h5* $(OUT)/summary.txt
+	rm -f $(OUT)/heat.h5* $(OUT)/seed.h5* $(LATER_THAN_SEED)
 	$(MAKE) -f $(THIS_MAKEFILE) all
 restart-from-seed:
-	rm -f $(OUT)/seed.h5* $(OUT)/summary.txt
+	rm -f $(OUT)/seed.h5* $(LATER_THAN_SEED)
+	$(MAKE) -f $(THIS_MAKEFILE) all
+restart-from-sph:
+	rm -f $(LATER_THAN_SEED)
+	$(MAKE) -f $(THIS_MAKEFILE) all
+restart-from-pores:
+	rm -f $(OUT)/pores.* $(OUT)/report.txt $(OUT)/summary.txt
 	$(MAKE) -f $(THIS_MAKEFILE) all
 
 clean:

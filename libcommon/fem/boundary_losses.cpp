@@ -17,7 +17,8 @@ std::string to_string(LossKind k) {
   return "?";
 }
 
-BoundaryLosses::BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLoss> losses, const std::string& mesh_name)
+BoundaryLosses::BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLoss> losses, const std::string& mesh_name,
+                               const std::vector<std::uint8_t>& excluded_faces)
     : losses_(std::move(losses)) {
   for (const auto& l : losses_) {
     const mesh::Index tag = mesh.tag_index(l.tag);
@@ -30,7 +31,7 @@ BoundaryLosses::BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLos
     if (l.coefficient < 0) throw InputError(to_string(l.kind) + " coefficient on '" + l.tag + "' must be >= 0");
     std::map<mesh::Index, double> area;  // ordered: deterministic sums
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-      if (mesh.face_tags[f] != tag) continue;
+      if (mesh.face_tags[f] != tag || (!excluded_faces.empty() && excluded_faces[f])) continue;
       const auto& v = mesh.faces[f];
       const double a = 0.5 * (mesh.nodes[v[1]] - mesh.nodes[v[0]]).cross(mesh.nodes[v[2]] - mesh.nodes[v[0]]).norm();
       for (auto n : v) area[n] += a / 3.0;
@@ -45,7 +46,9 @@ double BoundaryLosses::area(std::size_t i) const {
   return a;
 }
 
-double BoundaryLosses::flux(const SurfaceLoss& l, double t) const {
+double BoundaryLosses::flux(const SurfaceLoss& l, double t) const { return surface_flux(l, t); }
+
+double surface_flux(const SurfaceLoss& l, double t) {
   if (l.kind == LossKind::radiation) {
     const double t2 = t * t, s2 = l.sink * l.sink;
     return l.coefficient * units::stefan_boltzmann * (t2 * t2 - s2 * s2);

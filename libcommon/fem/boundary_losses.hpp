@@ -3,6 +3,7 @@
 // convection and contact transfer (a coefficient and a sink temperature: the grips' water-
 // cooled copper for contact). Each is integrated with the lumped (nodal) face quadrature,
 // area/3 to each vertex, which is also what the energy balance sums, so the balance closes.
+#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,11 +23,16 @@ struct SurfaceLoss {
   double sink = 293.15;      // K: ambient (radiation, convection) or grip temperature (contact)
 };
 
+// Heat flux out of a surface at temperature t [K] by loss l, W/m^2.
+double surface_flux(const SurfaceLoss& l, double t);
+
 class BoundaryLosses {
  public:
   // InputError naming the tag, its option (--radiation-tags, ...) and `mesh_name` (the mesh's
   // file) if a loss refers to a tag the mesh does not have.
-  BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLoss> losses, const std::string& mesh_name = "the mesh");
+  // Faces with `excluded_faces[f]` (when not empty) lose nothing here (another solver owns them).
+  BoundaryLosses(const mesh::TetMesh& mesh, std::vector<SurfaceLoss> losses, const std::string& mesh_name = "the mesh",
+                 const std::vector<std::uint8_t>& excluded_faces = {});
 
   std::size_t size() const { return losses_.size(); }
   const SurfaceLoss& loss(std::size_t i) const { return losses_[i]; }

@@ -26,6 +26,19 @@ std::string to_string(ControlOutput c) {
 }
 
 namespace {
+TetGeometry without_elements(const TetGeometry& g, const mesh::TetMesh& mesh, const std::vector<std::uint8_t>& excluded) {
+  if (excluded.empty()) return g;
+  if (excluded.size() != mesh.tet_count())
+    throw std::invalid_argument("HeatingSettings::excluded_elements: expected one value per element");
+  TetGeometry out = g;
+  std::fill(out.nodal_volume.begin(), out.nodal_volume.end(), 0.0);
+  for (std::size_t e = 0; e < mesh.tet_count(); ++e) {
+    if (excluded[e]) out.volume[e] = 0.0;
+    for (auto n : mesh.tets[e]) out.nodal_volume[n] += 0.25 * out.volume[e];
+  }
+  return out;
+}
+
 PidGains with_limit(PidGains g, const HeatingSettings& s) {
   // The controller's own clamp; the voltage and current limits are applied afterwards.
   switch (s.control_output) {
@@ -43,9 +56,10 @@ HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials:
       material_(material),
       s_(std::move(settings)),
       geometry_(TetGeometry::of(mesh, s_.mesh_name)),
+      conduction_geometry_(without_elements(geometry_, mesh, s_.excluded_elements)),
       enthalpy_(material, enthalpy),
-      losses_(mesh, s_.losses, s_.mesh_name),
-      conduction_(mesh, geometry_, material, enthalpy_, losses_, s_.nonlinear),
+      losses_(mesh, s_.losses, s_.mesh_name, s_.excluded_faces),
+      conduction_(mesh, conduction_geometry_, material, enthalpy_, losses_, s_.nonlinear),
       potential_(mesh, geometry_, s_.electrode_high, s_.electrode_low, s_.mesh_name),
       pid_(with_limit(s_.gains, s_)) {
   if (material_.resistivity.empty())
@@ -65,6 +79,22 @@ HeatingSimulation::HeatingSimulation(const mesh::TetMesh& mesh, const materials:
 
   dt_nominal_ = s_.dt;
   t_.assign(mesh.node_count(), s_.initial_temperature);
+  if (!s_.initial_nodal_temperature.empty()) {
+    if (s_.initial_nodal_temperature.size() != mesh.node_count())
+      throw std::invalid_argument("HeatingSettings::initial_nodal_temperature: expected one value per node");
+    t_ = s_.initial_nodal_temperature;
+  }
+  if (!s_.excluded_faces.empty() && s_.excluded_faces.size() != mesh.faces.size())
+    throw std::invalid_argument("HeatingSettings::excluded_faces: expected one value per boundary face");
+  // Nodes inside the excluded part take part in no equation: held where they are.
+  if (!s_.excluded_elements.empty()) {
+    std::vector<mesh::Index> idle;
+    for (std::size_t i = 0; i < mesh.node_count(); ++i)
+      if (!(conduction_geometry_.nodal_volume[i] > 0.0)) idle.push_back(mesh::Index(i));
+    std::vector<double> values;
+    for (auto i : idle) values.push_back(t_[i]);
+    conduction_.fix_temperature(idle, values);
+  }
   enthalpy0_ = conduction_.enthalpy(t_);
   for (std::size_t l = 0; l < losses_.size(); ++l) {
     const auto& tag = losses_.loss(l).tag;
@@ -160,10 +190,11 @@ void HeatingSimulation::record(const HeatingRow& row, const StepReport& rep, dou
                            static_cast<double>(row.iterations)});
 }
 
-const HeatingRow& HeatingSimulation::advance(const std::vector<double>* extra_nodal_heat) {
+const HeatingRow& HeatingSimulation::advance(const std::vector<double>* extra_nodal_heat, double until) {
   if (extra_nodal_heat && (!s_.coupled_heat || extra_nodal_heat->size() != mesh_.node_count()))
     throw std::invalid_argument("HeatingSimulation::advance: an extra nodal heat needs HeatingSettings::coupled_heat and one value per node");
   double dt = next_dt();
+  if (until > time_ && until - time_ < dt) dt = until - time_;
 
   // A step that fails for good leaves the linear solvers as it found them (below).
   const SparseCholesky::Carry conduction_before = conduction_.carry();
@@ -207,7 +238,7 @@ const HeatingRow& HeatingSimulation::advance(const std::vector<double>* extra_no
     row.power = voltage * voltage * g;
     std::vector<double> source(mesh_.node_count(), 0.0);
     for (std::size_t e = 0; e < mesh_.tet_count(); ++e) {
-      const double q = 0.25 * voltage * voltage * pot.power_density[e] * geometry_.volume[e];
+      const double q = 0.25 * voltage * voltage * pot.power_density[e] * conduction_geometry_.volume[e];
       for (auto n : mesh_.tets[e]) source[n] += q;
     }
     if (extra_nodal_heat) {

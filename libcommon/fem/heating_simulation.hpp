@@ -16,6 +16,8 @@
 //      heat); a step whose nonlinear iteration does not converge is retried with half the
 //      time step (controller restored).
 #include <Eigen/Core>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +59,13 @@ struct HeatingSettings {
   // advance() takes an extra nodal heat source (the FE-SPH coupling): the energy series then has
   // a coupled_heat column [J], counted in balance_error, and the state its total.
   bool coupled_heat = false;
+  // The FE-SPH coupling: elements (1 = the particles' own: neither conduction, heat capacity
+  // nor surface losses there; the potential is solved on the whole mesh) and boundary faces
+  // (1 = on such an element: their losses are the particles' too). Empty: none. Nodes that
+  // touch no other element are held at their temperature (they belong to no FE equation).
+  std::vector<std::uint8_t> excluded_elements, excluded_faces;
+  // One temperature per node [K] to start from instead of initial_temperature (empty: uniform).
+  std::vector<double> initial_nodal_temperature;
   double probe_tolerance = 2e-4;    // m: how far outside the faceted mesh a probe may lie
   std::string mesh_name = "the mesh";  // names the mesh (its file) in messages
 };
@@ -81,7 +90,9 @@ class HeatingSimulation {
   // HeatingSettings::coupled_heat may it be given, std::invalid_argument otherwise). A step that
   // does not converge even at dt_min throws RunError and leaves the simulation exactly at the
   // last completed step (state() then resumes from it). Returns the step's row.
-  const HeatingRow& advance(const std::vector<double>* extra_nodal_heat = nullptr);
+  // `until` [s]: the step ends there if it would pass it (the coupled solver's sub-steps).
+  const HeatingRow& advance(const std::vector<double>* extra_nodal_heat = nullptr,
+                            double until = std::numeric_limits<double>::infinity());
   // Whether the end (the programme's, or end_time open loop) is reached.
   bool finished() const { return time_ >= end_time() - end_tolerance(); }
   double end_time() const;
@@ -127,6 +138,7 @@ class HeatingSimulation {
   const materials::Material& material_;
   HeatingSettings s_;
   TetGeometry geometry_;
+  TetGeometry conduction_geometry_;  // geometry_ with the excluded elements' volumes 0
   VolumetricEnthalpy enthalpy_;
   BoundaryLosses losses_;
   HeatConduction conduction_;

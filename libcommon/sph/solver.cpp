@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/error.hpp"
 
@@ -126,9 +127,49 @@ void FlowSolver::update_phase() {
 
 void FlowSolver::count_wall_heat(double dt) {
   double q = 0.0;
+  const bool each = !wall_heat_by_id_.empty();
   for (std::size_t i = 0, n = p_.size(); i < n; ++i)
-    if (p_.kind[i] != Kind::fluid) q += p_.mass[i] * dh_[i];
+    if (p_.kind[i] != Kind::fluid) {
+      q += p_.mass[i] * dh_[i];
+      if (each) wall_heat_by_id_[p_.id[i]] += dt * p_.mass[i] * dh_[i];
+    }
   h_.wall_heat += dt * q;
+  if (!source_by_id_.empty()) {
+    double s = 0.0;
+    for (std::size_t i = 0, n = p_.size(); i < n; ++i)
+      if (p_.kind[i] == Kind::fluid) s += source_by_id_[p_.id[i]];
+    h_.source_heat += dt * s;
+  }
+}
+
+namespace {
+std::uint64_t largest_id(const ParticleArrays& p) {
+  std::uint64_t top = 0;
+  for (const auto id : p.id) top = std::max(top, id);
+  return top;
+}
+}  // namespace
+
+void FlowSolver::set_wall_temperatures(const std::vector<double>& by_id) {
+  if (!s_.heat.on()) throw std::logic_error("FlowSolver::set_wall_temperatures: heat is off");
+  for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
+    if (p_.kind[i] == Kind::fluid || p_.id[i] >= by_id.size() || std::isnan(by_id[p_.id[i]])) continue;
+    p_.temperature[i] = by_id[p_.id[i]];
+    p_.enthalpy[i] = material_of(i).enthalpy->enthalpy(p_.temperature[i]);
+  }
+}
+
+void FlowSolver::set_heat_source(std::vector<double> by_id) {
+  if (!s_.heat.on()) throw std::logic_error("FlowSolver::set_heat_source: heat is off");
+  if (by_id.size() <= largest_id(p_)) by_id.resize(largest_id(p_) + 1, 0.0);
+  source_by_id_ = std::move(by_id);
+}
+
+std::vector<double> FlowSolver::take_wall_heat_by_id() {
+  std::vector<double> out(largest_id(p_) + 1, 0.0);
+  if (wall_heat_by_id_.empty()) wall_heat_by_id_ = out;  // counted from now on
+  else out.swap(wall_heat_by_id_);
+  return out;
 }
 
 const ThermalMaterial& FlowSolver::material_of(std::size_t i) const {
@@ -260,6 +301,7 @@ std::int64_t FlowSolver::evaluate_rates() {
     const std::int64_t pairs = compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) dh_[cells_.order[k]] = double(heat_rates_.dh_dt[k]);
+    add_heat_sources();
     return pairs;
   }
   mark_gathering_particles();
@@ -281,6 +323,7 @@ std::int64_t FlowSolver::evaluate_rates() {
     if (heat) dh_[m] = double(heat_rates_.dh_dt[k]);
     pairs += rates_.neighbours[k];
   }
+  if (heat) add_heat_sources();
   return pairs;
 }
 
@@ -333,14 +376,22 @@ DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
   return c;
 }
 
-std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until) {
+void FlowSolver::add_heat_sources() {
+  if (source_by_id_.empty()) return;
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.kind[i] == Kind::fluid) dh_[i] += source_by_id_[p_.id[i]] / p_.mass[i];
+}
+
+std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool land) {
   if (s_.reorder_every > 0 && h_.step % s_.reorder_every == 0) p_.permute(space_filling_order(p_, grid_));
   report = StepReport{};
   report.pairs = evaluate_rates();
   report.force_evaluations = 1;
   std::size_t binding_particle = 0;
   DtChoice choice = choose_dt(criteria(&binding_particle), s_.cfl);
-  const bool lands = h_.heat_only && until > h_.time && until - h_.time <= choice.dt;
+  const bool lands = (h_.heat_only || land) && until > h_.time && until - h_.time <= choice.dt;
   if (lands) choice.dt = until - h_.time;
   report.dt = choice.dt;
   report.binding = choice.binding;

@@ -76,6 +76,7 @@ struct SolverHistory {
   std::int64_t step = 0;
   double time = 0.0;               // s
   double wall_heat = 0.0;          // J (per metre in 2D)
+  double source_heat = 0.0;        // J (per metre in 2D): what set_heat_source() put in (< 0: taken out)
   bool heat_only = false;          // RestSettings: stepping heat alone at present
   std::int64_t calm_steps = 0;     // consecutive full steps under the rest speed
 };
@@ -142,8 +143,18 @@ class FlowSolver {
   /// Advances one step. Returns the blow-up if the guard fired (the state is then not to be
   /// trusted; the caller keeps its last snapshot). A heat-only step (RestSettings), up to a
   /// thousand acoustic ones long, ends at `until` (the next snapshot or the end) if it would
-  /// pass it; full steps are never shortened.
-  std::optional<BlowUp> advance(StepReport& report, double until = std::numeric_limits<double>::infinity());
+  /// pass it; full steps are never shortened, unless `land` (the coupled solver's sub-steps, which
+  /// must end on its own step).
+  std::optional<BlowUp> advance(StepReport& report, double until = std::numeric_limits<double>::infinity(),
+                                bool land = false);
+
+  /// A coupled solver's hooks, between steps (heat on; particles named by id, a vector indexed by
+  /// id): the temperature of each wall particle whose value is not NaN (its enthalpy follows from
+  /// its material; with WallThermal::fixed it keeps it); a heat source per fluid particle [W,
+  /// < 0 a loss], held until changed; and the heat each wall took since the last take [J].
+  void set_wall_temperatures(const std::vector<double>& by_id);
+  void set_heat_source(std::vector<double> by_id);
+  std::vector<double> take_wall_heat_by_id();
 
   const ParticleArrays& particles() const { return p_; }
   std::int64_t step() const { return h_.step; }
@@ -175,6 +186,8 @@ class FlowSolver {
   void update_phase();
   // Adds dt * sum over walls of m dH/dt (the heat the walls take in this step) to wall_heat_.
   void count_wall_heat(double dt);
+  // dh_ += the coupled solver's heat source / mass (fluid particles).
+  void add_heat_sources();
   // The flow is solved in this step: on, and not in a heat-only stretch.
   bool flowing() const { return s_.flow && !h_.heat_only; }
   // RestSettings: enters or leaves the heat-only regime after a step.
@@ -222,6 +235,7 @@ class FlowSolver {
   std::vector<std::uint8_t> cell_active_, cell_near_;  // mark_gathering_particles()
   std::vector<double> ax_, ay_, az_, drho_, visc_max_, dh_;
   std::vector<double> x0_, y0_, z0_, vx0_, vy0_, vz0_, rho0_, h0_;  // symplectic: state at n
+  std::vector<double> wall_heat_by_id_, source_by_id_;  // the coupled solver's (by particle id)
 };
 
 }  // namespace solidus::sph

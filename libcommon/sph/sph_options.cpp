@@ -189,6 +189,27 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
   app.add_option("--dt-floor", o.dt_floor, "Blow-up guard: stop when dt falls below this [s]")
       ->check(cli::positive())->capture_default_str()->group(ts);
 
+  auto* fe = "FE solid (hybrid: a seed input with a mesh and --material)";
+  app.add_option("--fe-solid", o.fe_solid,
+                 "Solve the FE solid around the particle region with the particles (the hybrid stage): auto (on for "
+                 "a seed checkpoint with a mesh and --material), on, or off (the seed's FE-coupled particles are walls "
+                 "at their seed temperature)")
+      ->check(CLI::IsMember({"auto", "on", "off"}))->capture_default_str()->group(fe);
+  app.add_option("--fe-dt", o.fe_dt, "FE time step, and the coupling's: the particles sub-step to each [s]")
+      ->check(cli::positive())->capture_default_str()->group(fe);
+  app.add_option("--fe-radiation-tags", o.fe_radiation_tags,
+                 "Boundary tags that radiate (FE faces, and the particle region's faces from the particles)")
+      ->capture_default_str()->group(fe);
+  app.add_option("--fe-emissivity", o.fe_emissivity, "Emissivity of the radiating faces [1]")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(fe);
+  app.add_option("--fe-ambient-C", o.fe_ambient_C, "Temperature the faces radiate to [degC]")
+      ->capture_default_str()->group(fe);
+  app.add_option("--fe-contact-tags", o.fe_contact_tags, "Boundary tags in contact with the grips")
+      ->capture_default_str()->group(fe);
+  app.add_option("--fe-contact-h", o.fe_contact_h, "Grip contact heat transfer coefficient [W/(m^2 K)]")
+      ->check(cli::non_negative())->capture_default_str()->group(fe);
+  app.add_option("--fe-grip-C", o.fe_grip_C, "Grip temperature [degC]")->capture_default_str()->group(fe);
+
   auto* rc = "Run control";
   app.add_option("--end-time", o.end_time, "Simulated time to reach [s]")->check(cli::non_negative())
       ->capture_default_str()->group(rc);

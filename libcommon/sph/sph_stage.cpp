@@ -25,8 +25,6 @@ namespace solidus::sph {
 
 namespace fs = std::filesystem;
 
-namespace {
-
 // The "run" series' columns and units; heat on adds its summaries (HeatSummary). In 2D the
 // energies, enthalpy and volume are per metre of depth, as the masses are.
 void add_run_columns(io::Series& series, int dimension, bool heat, bool phase) {
@@ -47,13 +45,32 @@ void add_run_columns(io::Series& series, int dimension, bool heat, bool phase) {
   series.add_column("void_volume", dimension == 2 ? "m^2" : "m^3");
 }
 
-io::SolverState solver_state(const FlowSolver& solver) {
+std::vector<double> run_row(const FlowSolver& solver, const StepReport& r, std::int64_t pairs,
+                            const std::vector<std::array<double, 3>>& probes) {
+  const std::size_t n = solver.particles().size();
+  const StateSummary s = solver.summary();
+  std::vector<double> row = {double(solver.step()), solver.time(), r.dt, double(int(r.binding)), s.kinetic_energy,
+                             s.max_speed,
+                             r.force_evaluations ? double(pairs) / (double(r.force_evaluations) * double(n)) : 0.0,
+                             s.min_density, s.max_density};
+  if (solver.settings().heat.on()) {
+    const HeatSummary t = solver.heat_summary();
+    row.insert(row.end(), {t.min_temperature, t.max_temperature, t.total_enthalpy, t.liquid_fraction, t.mushy_volume,
+                           t.wall_heat});
+    if (solver.settings().phase.on) row.insert(row.end(), {r.heat_only ? 1.0 : 0.0, t.solid_fraction, t.void_volume});
+    for (const auto& x : probes) row.push_back(solver.probe_temperature(x));
+  }
+  return row;
+}
+
+io::SolverState flow_solver_state(const FlowSolver& solver) {
   io::SolverState st;
   save_state(solver.particles(), st);
   const SolverHistory& h = solver.history();
   st.reals["time"] = {h.time};
   st.integers["step"] = {h.step};
   st.reals["wall_heat"] = {h.wall_heat};
+  st.reals["source_heat"] = {h.source_heat};
   st.integers["regime"] = {h.heat_only ? 1 : 0, h.calm_steps};
   st.text["layout"] = "memory order of the solver (particle order for bit-exact resume)";
   // The build of the pair loop that made this state: a resume with another differs in the last bits.
@@ -61,6 +78,7 @@ io::SolverState solver_state(const FlowSolver& solver) {
   return st;
 }
 
+namespace {
 template <class T>
 std::vector<T> take(const std::map<std::string, std::vector<T>>& m, const std::string& key, std::size_t n,
                     const fs::path& file) {
@@ -70,8 +88,21 @@ std::vector<T> take(const std::map<std::string, std::vector<T>>& m, const std::s
                      key + " missing or not of length " + std::to_string(n));
   return it->second;
 }
-
 }  // namespace
+
+SolverHistory history_from_state(const io::SolverState& st, const fs::path& file) {
+  SolverHistory history;
+  history.time = take(st.reals, "time", 1, file)[0];
+  history.wall_heat = take(st.reals, "wall_heat", 1, file)[0];
+  if (st.reals.count("source_heat")) history.source_heat = take(st.reals, "source_heat", 1, file)[0];
+  history.step = take(st.integers, "step", 1, file)[0];
+  const auto regime = take(st.integers, "regime", 2, file);
+  if ((regime[0] != 0 && regime[0] != 1) || regime[1] < 0)
+    throw InputError(file.string() + ": /state/sph/integers/regime holds no regime a run has");
+  history.heat_only = regime[0] == 1;
+  history.calm_steps = regime[1];
+  return history;
+}
 
 SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
@@ -133,14 +164,9 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
                              "differs from an uninterrupted run in the last bits\n",
                      header.tool.c_str(), o.resume.string().c_str(), it->second.c_str(), to_string(build).c_str());
     }
-    time = history.time = take(st.reals, "time", 1, o.resume)[0];
-    history.wall_heat = take(st.reals, "wall_heat", 1, o.resume)[0];
-    step = history.step = take(st.integers, "step", 1, o.resume)[0];
-    const auto regime = take(st.integers, "regime", 2, o.resume);
-    if ((regime[0] != 0 && regime[0] != 1) || regime[1] < 0)
-      throw InputError(o.resume.string() + ": /state/sph/integers/regime holds no regime a run has");
-    history.heat_only = regime[0] == 1;
-    history.calm_steps = regime[1];
+    history = history_from_state(st, o.resume);
+    time = history.time;
+    step = history.step;
     schedule.restore(st, step, o.resume.string() + ": /state/sph");
     // The state is written with each snapshot: it is the last one's.
     if (const auto last = r.steps(); last.empty() || last.back().step != step || !(last.back().time == time))
@@ -204,27 +230,13 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     snap.particles.emplace(species, snapshot_particles(solver.particles(), solver.settings().terms.h,
                                                        solver.settings().eos, &solver.settings().phase));
     writer->write_snapshot(snap);
-    io::SolverState state = solver_state(solver);
+    io::SolverState state = flow_solver_state(solver);
     schedule.save(state);
     writer->write_state("sph", state);
     writer->write_series("run", series);
     writer->flush();
   };
-  auto add_row = [&](const StepReport& r, std::int64_t pairs) {
-    const StateSummary s = solver.summary();
-    std::vector<double> row = {double(solver.step()), solver.time(), r.dt, double(int(r.binding)), s.kinetic_energy,
-                               s.max_speed,
-                               r.force_evaluations ? double(pairs) / (double(r.force_evaluations) * double(n)) : 0.0,
-                               s.min_density, s.max_density};
-    if (heat) {
-      const HeatSummary t = solver.heat_summary();
-      row.insert(row.end(), {t.min_temperature, t.max_temperature, t.total_enthalpy, t.liquid_fraction, t.mushy_volume,
-                             t.wall_heat});
-      if (phase) row.insert(row.end(), {r.heat_only ? 1.0 : 0.0, t.solid_fraction, t.void_volume});
-      for (const auto& x : probes) row.push_back(solver.probe_temperature(x));
-    }
-    series.add_row(row);
-  };
+  auto add_row = [&](const StepReport& r, std::int64_t pairs) { series.add_row(run_row(solver, r, pairs, probes)); };
 
   SphRunSummary sum;
   sum.particles = n;

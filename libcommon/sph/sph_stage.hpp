@@ -4,6 +4,7 @@
 /// the end time, and writes a Stage::sph checkpoint with particle snapshots, the "run" series
 /// and the resume state /state/sph. A blow-up stops the run: the output keeps every snapshot
 /// written so far, its status says why, and a RunError names criterion, particle and step.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "cli/tool.hpp"
+#include "io/checkpoint.hpp"
 #include "sph/scene.hpp"
 #include "sph/solver.hpp"
 
@@ -73,6 +75,15 @@ struct SphOptions {
   double rest_speed = 0.0;            // m/s
   int rest_steps = 50;
   double rest_density_change = 1e-4;  // 1
+  // The FE solid around a seed input's particle region (the hybrid stage, hybrid/hybrid_stage.hpp).
+  std::string fe_solid = "auto";  // auto: on for a seed input with a mesh, with --material; on; off
+  double fe_dt = 0.01;            // s
+  std::string fe_radiation_tags = "lateral";
+  double fe_emissivity = 0.85;
+  double fe_ambient_C = 20.0;
+  std::string fe_contact_tags = "grip_low grip_high";
+  double fe_contact_h = 5000.0;   // W/(m^2 K)
+  double fe_grip_C = 20.0;
   // Run control.
   double end_time = 1.0;              // s
   std::int64_t max_steps = 0;         // stop at this absolute step number (0: no limit)
@@ -113,5 +124,16 @@ struct SphSetup {
 SphSetup setup_from(const SphOptions& options);
 
 SphRunSummary run_sph(const SphOptions& options, const cli::ToolContext& context);
+
+/// The "run" series: its columns (heat and phase on add theirs), and a row of it for the
+/// solver's present state after step report `r` (`pairs` gathered; probes at the points given).
+void add_run_columns(io::Series& series, int dimension, bool heat, bool phase);
+std::vector<double> run_row(const FlowSolver& solver, const StepReport& r, std::int64_t pairs,
+                            const std::vector<std::array<double, 3>>& probes);
+
+/// The resume state /state/sph of a solver (particles in memory order, its history, the pair
+/// loop's build), and the history back from one (InputError naming `file` if it does not fit).
+io::SolverState flow_solver_state(const FlowSolver& solver);
+SolverHistory history_from_state(const io::SolverState& state, const std::filesystem::path& file);
 
 }  // namespace solidus::sph

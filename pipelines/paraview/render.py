@@ -6,6 +6,10 @@ under xvfb-run (make -f pipelines/pictures.mk).
       the FE temperature [degC] at the last snapshot, on the x-z plane through the middle of the
       mesh (the axis of a cylinder along z), optionally a stretch of z only, the colour scale from
       T, with isotherms;
+  xvfb-run -a pvbatch pipelines/paraview/render.py section SPH.h5 TIME FIELD OUT.png [--z-range Z0 Z1]
+      the fluid particles of a hybrid (or any 3D) run at the snapshot nearest TIME [s], the half
+      x <= 0 seen from +x (so the section through the axis faces the viewer), coloured by FIELD
+      (temperature in degC, or solid_fraction);
   xvfb-run -a pvbatch pipelines/paraview/render.py particles SPH.h5 TIME OUT.png
       the particles at the snapshot nearest TIME [s], coloured by speed (the moving ones) and
       grey (the walls), seen from above at an angle.
@@ -115,18 +119,28 @@ def heat_cut(path, out, z_range=None, t_min=None, contours=()):
     SaveScreenshot(out, view, ImageResolution=[1000, 420], CompressionLevel="9")
 
 
-def particles(path, when, out):
+def at_time(path, when, size):
+    """The reader of `path`, the snapshot time nearest `when`, and a view of `size` at it."""
     reader = open_reader(path)
     times = list(reader.TimestepValues) or [0.0]
     t = min(times, key=lambda v: abs(v - when))
-    view = new_view([700, 500])
+    view = new_view(size)
     view.ViewTime = t
-    moving = Threshold(Input=reader)
-    moving.Scalars = ["POINTS", "kind"]
-    moving.LowerThreshold, moving.UpperThreshold = -0.5, 0.5
-    walls = Threshold(Input=reader)
-    walls.Scalars = ["POINTS", "kind"]
-    walls.LowerThreshold, walls.UpperThreshold = 0.5, 10.0
+    return reader, t, view
+
+
+def of_kind(reader, lo, hi):
+    """The particles whose kind lies in [lo, hi] (0 fluid, 1 boundary, 2 FE-coupled)."""
+    chosen = Threshold(Input=reader)
+    chosen.Scalars = ["POINTS", "kind"]
+    chosen.LowerThreshold, chosen.UpperThreshold = lo - 0.5, hi + 0.5
+    return chosen
+
+
+def particles(path, when, out):
+    reader, t, view = at_time(path, when, [700, 500])
+    moving = of_kind(reader, 0, 0)
+    walls = of_kind(reader, 1, 9)
     dw = Show(walls, view)
     ColorBy(dw, None)
     dw.AmbientColor = dw.DiffuseColor = [0.75, 0.75, 0.75]
@@ -149,6 +163,46 @@ def particles(path, when, out):
     SaveScreenshot(out, view, ImageResolution=[700, 500], CompressionLevel="9")
 
 
+def section(path, when, field, out, z_range=None):
+    reader, t, view = at_time(path, when, [1000, 420])
+    half = Clip(Input=of_kind(reader, 0, 0))
+    half.ClipType = "Plane"
+    half.ClipType.Origin = [0, 0, 0]
+    half.ClipType.Normal = [1, 0, 0]
+    half.Invert = 1
+    shown = half
+    name, title, lo, hi = field, field, None, None
+    if field == "temperature":
+        shown = Calculator(Input=half)
+        shown.ResultArrayName = "T_C"
+        shown.Function = "temperature - 273.15"
+        name, title = "T_C", "temperature [degC]"
+    elif field == "solid_fraction":
+        lo, hi, title = 0.0, 1.0, "solid fraction [1]"
+    UpdatePipeline(time=t, proxy=shown)
+    d = Show(shown, view)
+    d.Representation = "Points"
+    d.PointSize = 6
+    ColorBy(d, ("POINTS", name))
+    lut = GetColorTransferFunction(name)
+    lut.ApplyPreset("Inferno (matplotlib)" if field == "temperature" else "Viridis (matplotlib)", True)
+    if lo is not None:
+        lut.RescaleTransferFunction(lo, hi)
+    else:
+        r = shown.PointData[name].GetRange()
+        lut.RescaleTransferFunction(r[0], r[1])
+    scalar_bar(view, lut, title)
+    b = shown.GetDataInformation().GetBounds()
+    z0, z1 = z_range or (b[4], b[5])
+    view.CameraParallelProjection = 1
+    view.CameraFocalPoint = [0, 0.5 * (b[2] + b[3]), 0.5 * (z0 + z1)]
+    view.CameraPosition = [1, 0.5 * (b[2] + b[3]), 0.5 * (z0 + z1)]
+    view.CameraViewUp = [0, 1, 0]
+    view.CameraParallelScale = 0.5 * max(b[3] - b[2], (z1 - z0) * 420 / 1000) * 1.15
+    label(view, f"{os.path.basename(path)}: fluid particles x <= 0 seen from +x (y up, z to the left), t = {t:.2f} s")
+    SaveScreenshot(out, view, ImageResolution=[1000, 420], CompressionLevel="9")
+
+
 def main():
     import argparse
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -163,9 +217,17 @@ def main():
     p.add_argument("checkpoint")
     p.add_argument("time", type=float)
     p.add_argument("out")
+    c = sub.add_parser("section")
+    c.add_argument("checkpoint")
+    c.add_argument("time", type=float)
+    c.add_argument("field", choices=["temperature", "solid_fraction"])
+    c.add_argument("out")
+    c.add_argument("--z-range", nargs=2, type=float, help="show z0 <= z <= z1 only [m]")
     a = ap.parse_args()
     if a.what == "heat-cut":
         heat_cut(a.checkpoint, a.out, a.z_range, a.t_min, a.contour)
+    elif a.what == "section":
+        section(a.checkpoint, a.time, a.field, a.out, a.z_range)
     else:
         particles(a.checkpoint, a.time, a.out)
 

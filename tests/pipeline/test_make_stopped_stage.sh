@@ -48,7 +48,7 @@ grep -q "kept the stopped checkpoint as $out/heat.h5.stopped" "$work/1.log" || f
 # 2. SIGTERM to the whole pipeline mid-run, then resume-heat, against an uninterrupted run.
 out=$work/out2
 pipeline CASE="$work/case" OUT="$out" mesh > /dev/null 2>&1
-interrupt_stage TERM "$out/heat.h5" "$work/2.log" pipeline CASE="$work/case" OUT="$out" heat
+AFTER_PROGRESS=1 interrupt_stage TERM "$out/heat.h5" "$work/2.log" pipeline CASE="$work/case" OUT="$out" heat
 [ ! -e "$out/heat.h5" ] || fail "heat.h5 left in place after SIGTERM"
 case $(status_of "$out/heat.h5.stopped") in
   "stopped: interrupted by SIGTERM"*) ;;
