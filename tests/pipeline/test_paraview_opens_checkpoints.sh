@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ParaView opens every kind of checkpoint with particles or fields through its XDMF file: a heat
-# stage (FE mesh, nodal and element fields), a seed stage (particles from that heat result) and
-# two SPH runs (a scene with heat, and the seed's particles under gravity), all tiny.
+# stage (FE mesh, nodal and element fields), a seed stage (particles from that heat result),
+# two SPH runs (a scene with heat, and the seed's particles under gravity) and a hybrid run (the
+# FE mesh and the particles in each snapshot, of a small specimen with a molten core), all tiny.
 # pipelines/paraview/check_xdmf.py, under pvbatch, compares ParaView's time steps, point counts,
 # fields and temperature range with the HDF5 file read by h5py. Skipped (exit 77) where pvbatch
 # or xvfb-run is not installed (pipelines/setup-debian.sh --paraview installs them).
@@ -19,6 +20,16 @@ material=$top/cases/materials/c45.csv
 "$bin/solidus-sph/solidus-sph" -q -i "$work/seed.h5" --max-steps 20 --snapshot-every 5 --threads 1 -o "$work/sph-seed.h5"
 "$top/pipelines/paraview/pvbatch.sh" "$top/pipelines/paraview/check_xdmf.py" "$work/heat.h5" "$work/seed.h5" "$work/sph-heat.h5" \
   "$work/sph-seed.h5" > "$work/pv.log" 2>&1 || { cat "$work/pv.log"; fail "ParaView did not read the checkpoints as they are"; }
+"$bin/solidus-mesh/solidus-mesh" -q --diameter 0.006 --length 0.03 --element-size 0.0015 --grip-low-start 0 \
+  --grip-low-length 0.008 --grip-high-start 0.022 --grip-high-length 0.008 --output "$work/g-mesh.h5" > /dev/null
+"$bin/solidus-heat/solidus-heat" -q --input "$work/g-mesh.h5" --material "$material" --programme "ramp 400 1460; hold 2" \
+  --dt 0.25 --control-point 0,0,0.015 --probe centre:0,0,0.015 --output "$work/g-heat.h5"
+"$bin/solidus-seed/solidus-seed" -q --input "$work/g-heat.h5" --material "$material" --dp 5e-4 --output "$work/g-seed.h5" > /dev/null
+"$bin/solidus-sph/solidus-sph" -q --input "$work/g-seed.h5" --material "$material" --sound-speed 3 --rigid-solid-fraction 0.7 \
+  --gravity "0 -9.80665 0" --fe-dt 0.005 --snapshot-interval 0.005 --end-time 0.01 --threads 1 --output "$work/hybrid.h5" 2> /dev/null
+"$top/pipelines/paraview/pvbatch.sh" "$top/pipelines/paraview/check_xdmf.py" "$work/hybrid.h5" >> "$work/pv.log" 2>&1 ||
+  { cat "$work/pv.log"; fail "ParaView did not read the hybrid checkpoint as it is"; }
 cat "$work/pv.log"
-[ "$(grep -c ': as in the file$' "$work/pv.log")" = 4 ] || fail "not every checkpoint was checked"
+[ "$(grep -c ': as in the file$' "$work/pv.log")" = 5 ] || fail "not every checkpoint was checked"
+grep -q "hybrid.h5: sph, 3 time steps; .*mesh 399 points.*steel .* points" "$work/pv.log" || fail "the hybrid checkpoint's two parts were not both read"
 echo "pass"
