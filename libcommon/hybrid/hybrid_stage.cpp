@@ -73,7 +73,12 @@ const char* const balance_columns[] = {"time",           "fe_enthalpy_change", "
 sph::SphRunSummary run_hybrid(const sph::SphOptions& o, const cli::ToolContext& ctx) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   check_output_path(o.output, "--output");
-  if (!o.timing.empty()) check_output_path(o.timing, "--timing");
+  if (!o.timing.empty()) {
+    check_output_path(o.timing, "--timing");
+    refuse_same_file(o.timing, "--timing",
+                     {{o.output, "--output"}, {o.output.string() + ".xmf", "the output's XDMF file"},
+                      {o.input, "--input"}, {o.resume, "--resume"}});
+  }
   if (o.wall_thermal != sph::SphOptions{}.wall_thermal)
     throw InputError("--wall-thermal: with the FE solid (--fe-solid) the walls are the FE's: they take its temperature");
   if (!o.wall_material.empty()) throw InputError("--wall-material: with the FE solid the walls are of --material");
@@ -209,6 +214,13 @@ sph::SphRunSummary run_hybrid(const sph::SphOptions& o, const cli::ToolContext& 
     balance.add_row({solver.time(), b.fe_enthalpy_change, b.particle_enthalpy_change, b.fe_losses, b.particle_losses,
                      b.interface_heat, b.interface_heat_sph, b.error()});
   };
+  auto write_series = [&] {
+    writer->write_series("run", run);
+    writer->write_series("hybrid_energy", balance);
+    writer->write_series("probes", solver.fe().probe_series());
+    writer->write_series("energy", solver.fe().energy_series());
+    writer->write_series("control", solver.fe().control_series());
+  };
   auto write_snapshot = [&](double dt, bool scheduled) {
     const std::int64_t step = solver.sph().step();
     if (const auto old = schedule.take_superseded(step)) writer->remove("/data/" + std::to_string(*old));
@@ -221,11 +233,7 @@ sph::SphRunSummary run_hybrid(const sph::SphOptions& o, const cli::ToolContext& 
     writer->write_state("sph", state);
     writer->write_state("heat", solver.fe().state());
     writer->write_state("hybrid", solver.state());
-    writer->write_series("run", run);
-    writer->write_series("hybrid_energy", balance);
-    writer->write_series("probes", solver.fe().probe_series());
-    writer->write_series("energy", solver.fe().energy_series());
-    writer->write_series("control", solver.fe().control_series());
+    write_series();
     writer->flush();
   };
   sph::SphRunSummary sum;
@@ -237,7 +245,7 @@ sph::SphRunSummary run_hybrid(const sph::SphOptions& o, const cli::ToolContext& 
     write_snapshot(0.0, true);
   }
   auto stop = [&](const std::string& reason, const std::string& message, bool interrupted) {
-    writer->write_series("run", run);
+    write_series();
     cli::commit_stopped(*writer, o.output, schedule.last_step(), {reason, solver.sph().step(), message, "", interrupted});
   };
   const auto t0 = std::chrono::steady_clock::now();
