@@ -94,8 +94,7 @@ std::optional<sph::BlowUp> HybridSolver::advance(HybridReport& report, double un
   const double dt = t1 - t0;
   for (std::size_t id = 0; id < region_.ghost_of_id.size() && id < heat.size(); ++id) {
     if (region_.ghost_of_id[id].tet < 0) continue;
-    const InterfacePoint& s = region_.sink_of_id[id];
-    for (int a = 0; a < 3; ++a) load[s.nodes[a]] += s.weights[a] * heat[id] / dt;
+    for (const auto& [node, share] : region_.sink_of_id[id]) load[node] += share * heat[id] / dt;
   }
   while (fe_.time() < t1 - fe_.end_tolerance()) report.fe = fe_.advance(&load, t1);
   return std::nullopt;

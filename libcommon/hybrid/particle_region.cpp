@@ -21,23 +21,18 @@ std::int64_t pack(std::int64_t i, std::int64_t j, std::int64_t k) {
   return ((k + off) << 42) | ((j + off) << 21) | (i + off);
 }
 
-// For each boundary face, the tet it belongs to (the one whose face has its three nodes).
-std::vector<std::int64_t> face_tets(const mesh::TetMesh& mesh) {
-  std::map<std::array<mesh::Index, 3>, std::int64_t> face_of;
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
-    auto v = mesh.faces[f];
-    std::sort(v.begin(), v.end());
-    face_of[v] = std::int64_t(f);
-  }
-  std::vector<std::int64_t> tet(mesh.faces.size(), -1);
+// Every face of the mesh's tetrahedra (its nodes sorted) and the tetrahedra that have it: one for
+// a boundary face, two inside.
+std::map<std::array<mesh::Index, 3>, std::vector<std::size_t>> tets_of_faces(const mesh::TetMesh& mesh) {
   static const int local[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  std::map<std::array<mesh::Index, 3>, std::vector<std::size_t>> out;
   for (std::size_t e = 0; e < mesh.tets.size(); ++e)
     for (const auto& l : local) {
       std::array<mesh::Index, 3> v{mesh.tets[e][l[0]], mesh.tets[e][l[1]], mesh.tets[e][l[2]]};
       std::sort(v.begin(), v.end());
-      if (auto it = face_of.find(v); it != face_of.end()) tet[std::size_t(it->second)] = std::int64_t(e);
+      out[v].push_back(e);
     }
-  return tet;
+  return out;
 }
 
 // The point of triangle (a, b, c) nearest to p, as barycentric weights (Ericson, Real-Time
@@ -70,23 +65,6 @@ std::array<double, 3> nearest_on_triangle(const Eigen::Vector3d& p, const Eigen:
   }
   const double denom = 1.0 / (va + vb + vc), v = vb * denom, w = vc * denom;
   return {1 - v - w, v, w};
-}
-
-// The faces between a particle element and an FE element.
-std::vector<std::array<mesh::Index, 3>> interface_faces(const mesh::TetMesh& mesh, const std::vector<std::uint8_t>& owned) {
-  static const int local[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-  std::map<std::array<mesh::Index, 3>, std::pair<int, int>> seen;  // sorted face -> (owned, other) counts
-  for (std::size_t e = 0; e < mesh.tets.size(); ++e)
-    for (const auto& l : local) {
-      std::array<mesh::Index, 3> v{mesh.tets[e][l[0]], mesh.tets[e][l[1]], mesh.tets[e][l[2]]};
-      std::sort(v.begin(), v.end());
-      auto& c = seen[v];
-      (owned[e] ? c.first : c.second) += 1;
-    }
-  std::vector<std::array<mesh::Index, 3>> out;
-  for (const auto& [v, c] : seen)
-    if (c.first == 1 && c.second == 1) out.push_back(v);
-  return out;
 }
 
 // Appends to `to` a copy of particle `from` of `p`.
@@ -213,32 +191,88 @@ ParticleRegion split_particle_region(const mesh::TetMesh& mesh, const seeding::T
   r.ghosts = out.size() - r.fluid;
   for (std::size_t i = 0; i < out.size(); ++i) out.id[i] = i;
 
-  // Each ghost's entry point into the FE: the nearest point of the interface.
-  const auto faces = interface_faces(mesh, r.elements);
+  // Where each ghost's heat enters the FE: the interface (the faces between a particle element
+  // and an FE element, in the order of their sorted nodes) around its nearest point there.
+  const auto face_tets = tets_of_faces(mesh);
+  std::vector<std::array<mesh::Index, 3>> faces;
+  for (const auto& [v, tets] : face_tets)
+    if (tets.size() == 2 && r.elements[tets[0]] != r.elements[tets[1]]) faces.push_back(v);
   if (r.ghosts > 0 && faces.empty())
     throw InputError(file + ": the particle elements share no face with the FE elements: nothing couples them");
-  r.sink_of_id.assign(out.size(), InterfacePoint{});
+  // Sample points of the interface, sub-triangles no wider than dp/2, each with its area and
+  // the weights of its face's nodes there.
+  struct Sample {
+    Eigen::Vector3d x;
+    double area;
+    std::array<mesh::Index, 3> nodes;
+    std::array<double, 3> w;
+  };
+  std::vector<Sample> samples;
+  for (const auto& f : faces) {
+    const Eigen::Vector3d a = mesh.nodes[f[0]], b = mesh.nodes[f[1]], c = mesh.nodes[f[2]];
+    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const int n = std::max(1, int(std::ceil(longest / (0.5 * dp))));
+    const double sub = 0.5 * (b - a).cross(c - a).norm() / double(n * n);
+    auto add = [&](double sb, double sc) {
+      samples.push_back({a + sb * (b - a) + sc * (c - a), sub, f, {1.0 - sb - sc, sb, sc}});
+    };
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; i + j < n; ++j) {
+        add((i + 1.0 / 3.0) / n, (j + 1.0 / 3.0) / n);
+        if (i + j < n - 1) add((i + 2.0 / 3.0) / n, (j + 2.0 / 3.0) / n);
+      }
+  }
+  // A ghost takes heat from the fluid within 2h of it, across the interface within about 2h of
+  // its nearest point there: its heat enters over that patch (weight area (1 - d/2h)^2), not at
+  // one point (a point load per ghost, on FE nodes finer than dp, made hot spots: on the hot
+  // spot at dp 0.5 mm the largest difference from the FE alone was 4.68 %, spread 2.83 %).
+  const double spread = 2.0 * h;
+  r.sink_of_id.assign(out.size(), {});
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t g = r.fluid; g < out.size(); ++g) {
     const Eigen::Vector3d x(out.x[g], out.y[g], out.z[g]);
     double best = std::numeric_limits<double>::infinity();
+    std::array<mesh::Index, 3> best_nodes{};
+    std::array<double, 3> best_w{};
+    Eigen::Vector3d nearest = x;
     for (const auto& f : faces) {  // in a fixed order, the first nearest kept: thread-count invariant
       const Eigen::Vector3d &a = mesh.nodes[f[0]], &b = mesh.nodes[f[1]], &c = mesh.nodes[f[2]];
       const auto w = nearest_on_triangle(x, a, b, c);
-      const double d = (x - (w[0] * a + w[1] * b + w[2] * c)).squaredNorm();
+      const Eigen::Vector3d q = w[0] * a + w[1] * b + w[2] * c;
+      const double d = (x - q).squaredNorm();
       if (d < best) {
         best = d;
-        r.sink_of_id[g] = {f, w};
+        best_nodes = f;
+        best_w = w;
+        nearest = q;
       }
     }
+    std::map<mesh::Index, double> share;
+    double sum = 0.0;
+    if (spread > 0.0)
+      for (const Sample& s : samples) {
+        const double d = (s.x - nearest).norm();
+        if (d >= spread) continue;
+        const double w = s.area * (1.0 - d / spread) * (1.0 - d / spread);
+        for (int k = 0; k < 3; ++k) share[s.nodes[k]] += w * s.w[k];
+        sum += w;
+      }
+    if (!(sum > 0.0)) {
+      for (int k = 0; k < 3; ++k) share[best_nodes[k]] += best_w[k];
+      sum = 1.0;
+    }
+    for (const auto& [node, w] : share) r.sink_of_id[g].emplace_back(node, w / sum);
   }
   p = std::move(out);
 
   // Faces of particle elements, and their losses' sample points.
-  const auto tet_of_face = face_tets(mesh);
   r.faces.assign(mesh.faces.size(), 0);
-  for (std::size_t f = 0; f < mesh.faces.size(); ++f)
-    r.faces[f] = tet_of_face[f] >= 0 && r.elements[std::size_t(tet_of_face[f])] ? 1 : 0;
+  for (std::size_t f = 0; f < mesh.faces.size(); ++f) {
+    auto v = mesh.faces[f];
+    std::sort(v.begin(), v.end());
+    const auto it = face_tets.find(v);
+    r.faces[f] = it != face_tets.end() && r.elements[it->second.front()] ? 1 : 0;
+  }
   for (std::size_t l = 0; l < losses.size(); ++l) {
     const mesh::Index tag = mesh.tag_index(losses[l].tag);
     for (std::size_t f = 0; f < mesh.faces.size(); ++f) {

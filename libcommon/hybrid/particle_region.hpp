@@ -39,18 +39,12 @@ struct SurfacePoint {
   std::size_t loss = 0;   // index into the losses given to split_particle_region
 };
 
-/// Where a ghost's heat enters the FE: the point of the interface (the faces between particle
-/// and FE elements) nearest to it, as the three nodes of that face and their weights there.
-struct InterfacePoint {
-  std::array<mesh::Index, 3> nodes{};
-  std::array<double, 3> weights{};
-};
-
 struct ParticleRegion {
   std::vector<std::uint8_t> elements;  // per tet: 1 = the particles'
   std::vector<std::uint8_t> faces;     // per boundary face: 1 = a face of such an element
   std::vector<seeding::Location> ghost_of_id;  // per particle id: tet -1 for fluid particles
-  std::vector<InterfacePoint> sink_of_id;      // per particle id (ghosts only)
+  // per particle id (ghosts only): the FE nodes its heat enters by, and their shares (sum 1)
+  std::vector<std::vector<std::pair<mesh::Index, double>>> sink_of_id;
   std::vector<SurfacePoint> surface;
   std::size_t fluid = 0, ghosts = 0;
   std::size_t seeded_fluid_to_fe = 0;  // seed fluid particles outside the particle elements

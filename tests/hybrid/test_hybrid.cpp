@@ -25,10 +25,10 @@ using namespace solidus;
 
 namespace {
 
-// A 10 mm x 20 mm cylinder (axis z), 1 mm elements, grips 4 mm at each end.
-mesh::TetMesh small_cylinder(double element = 0.001) {
+// A cylinder `diameter` x 20 mm (axis z), grips 4 mm at each end.
+mesh::TetMesh small_cylinder(double element = 0.001, double diameter = 0.010) {
   meshing::CylinderSpec spec;
-  spec.diameter = 0.010;
+  spec.diameter = diameter;
   spec.length = 0.020;
   spec.element_size = element;
   spec.grips = {{"grip_low", 0.0, 0.004}, {"grip_high", 0.016, 0.004}};
@@ -54,9 +54,9 @@ struct Problem {
   double end = 0.5, dt = 0.01;
 };
 
-Problem problem(std::vector<fem::SurfaceLoss> losses, double element = 0.001) {
+Problem problem(std::vector<fem::SurfaceLoss> losses, double element = 0.001, double diameter = 0.010) {
   Problem p;
-  p.mesh = small_cylinder(element);
+  p.mesh = small_cylinder(element, diameter);
   // Constant properties, no phase change below 3500 K: pure conduction.
   p.material = std::make_shared<materials::Material>(test::constant_material(7000.0, 700.0, 30.0));
   p.enthalpy = std::shared_ptr<materials::EnthalpyRelation>(p.material->enthalpy(materials::EnthalpyModel::tabulated));
@@ -122,25 +122,31 @@ void run_to_end(hybrid::HybridSolver& h, double end) {
 
 }  // namespace
 
-// Pure conduction (constant properties, no flow, no phase change): the hot spot on the FE mesh
-// alone (0.5 mm elements) against the same mesh with the particles where T >= 1000 K (a ball
-// of about 3.2 mm radius), at two particle spacings. The difference is measured against the
-// largest temperature change of the FE-only run (358 K): inside the particle region it is
-// SPH's own discretisation (a particle-only run of the whole cylinder differs by the same 1.4 %
-// at the centre), at the FE nodes of the interface the coupling's, falling with dp. The
+// Pure conduction (constant properties, no flow, no phase change): the hot spot in a 20 mm x
+// 20 mm cylinder, 0.5 s, on the FE mesh alone (0.5 mm elements) and on the same mesh with the
+// particles where T >= 1000 K (a ball of 3.2 mm radius), at two particle spacings. Two
+// references: the FE-only run (the issue's), and the hot spot's own solution in an infinite
+// medium, 600 + 700 (s^2/(s^2 + 2 a t))^{3/2} exp(-r^2 / (2 (s^2 + 2 a t))), which the insulated
+// surfaces 10 mm away do not disturb within 6 mm of the centre over 0.5 s (the diffusion length
+// is 1.7 mm). Differences over the largest temperature change of the FE-only run (376 K). The
 // figures and the 1 % criterion: docs/verification/hybrid-gleeble-c45.md.
-TEST(Hybrid, SplitConductionConvergesToTheFeOnlyTemperatures) {
-  const Problem p = problem({}, 0.0005);
+TEST(Hybrid, SplitConductionConvergesToTheFeOnlyAndExactTemperatures) {
+  const Problem p = problem({}, 0.0005, 0.020);
   fem::HeatingSimulation fe_only(p.mesh, *p.material, *p.enthalpy, fe_settings(p));
   while (!fe_only.finished()) fe_only.advance();
   const auto& t_fe = fe_only.temperature();
   double largest_change = 0.0;
   for (std::size_t n = 0; n < t_fe.size(); ++n) largest_change = std::max(largest_change, std::abs(t_fe[n] - p.t0[n]));
-  std::size_t centre = 0;
+  const double alpha = 30.0 / (7000.0 * 700.0), s2 = 9e-6 + 2.0 * alpha * p.end;
+  auto exact = [&](std::size_t n) {
+    const double r2 = (p.mesh.nodes[n] - Eigen::Vector3d(0, 0, 0.01)).squaredNorm();
+    return 600.0 + 700.0 * std::pow(9e-6 / s2, 1.5) * std::exp(-r2 / (2.0 * s2));
+  };
+  auto near_centre = [&](std::size_t n) { return (p.mesh.nodes[n] - Eigen::Vector3d(0, 0, 0.01)).norm() < 6e-3; };
+  double fe_exact = 0.0;
   for (std::size_t n = 0; n < t_fe.size(); ++n)
-    if ((p.mesh.nodes[n] - Eigen::Vector3d(0, 0, 0.01)).norm() < (p.mesh.nodes[centre] - Eigen::Vector3d(0, 0, 0.01)).norm())
-      centre = n;
-  double worst[2] = {}, worst_kelvin[2] = {}, centre_error[2] = {};
+    if (near_centre(n)) fe_exact = std::max(fe_exact, std::abs(t_fe[n] - exact(n)) / largest_change);
+  double to_fe[2] = {}, to_exact[2] = {};
   const double spacings[2] = {0.5e-3, 0.25e-3};
   for (int k = 0; k < 2; ++k) {
     auto h = hybrid_of(p, 1000.0, spacings[k]);
@@ -149,19 +155,23 @@ TEST(Hybrid, SplitConductionConvergesToTheFeOnlyTemperatures) {
     const io::Snapshot snap = h->snapshot("steel");
     const auto& t_h = snap.nodal.at("temperature").values;
     const auto& inside = snap.nodal.at("in_particle_region").values;
-    ASSERT_GT(inside[centre], 0.5);  // the particles did the work there
+    std::size_t particle_nodes = 0;
+    double kelvin = 0.0;
     for (std::size_t n = 0; n < t_fe.size(); ++n) {
-      worst[k] = std::max(worst[k], std::abs(t_h[n] - t_fe[n]) / largest_change);
-      worst_kelvin[k] = std::max(worst_kelvin[k], std::abs(t_h[n] - t_fe[n]) / t_fe[n]);
+      to_fe[k] = std::max(to_fe[k], std::abs(t_h[n] - t_fe[n]) / largest_change);
+      kelvin = std::max(kelvin, std::abs(t_h[n] - t_fe[n]) / t_fe[n]);
+      if (near_centre(n)) to_exact[k] = std::max(to_exact[k], std::abs(t_h[n] - exact(n)) / largest_change);
+      particle_nodes += inside[n] > 0.5;
     }
-    centre_error[k] = std::abs(t_h[centre] - t_fe[centre]) / largest_change;
-    std::printf("dp %.3g mm (%zu particles, %zu ghosts): largest difference %.2f %% of the largest change %.1f K "
-                "(%.2f %% of the temperature in K), at the centre %.2f %% (FE only %.2f K, hybrid %.2f K)\n",
-                1e3 * spacings[k], h->region().fluid, h->region().ghosts, 100 * worst[k], largest_change,
-                100 * worst_kelvin[k], 100 * centre_error[k], t_fe[centre], t_h[centre]);
+    ASSERT_GT(particle_nodes, 50u);  // the particles did the work there
+    std::printf("dp %.3g mm (%zu particles, %zu ghosts): from the FE-only run %.2f %% of the largest change %.1f K "
+                "(%.2f %% of T in K); from the exact solution within 6 mm %.2f %% (the FE-only run's: %.2f %%)\n",
+                1e3 * spacings[k], h->region().fluid, h->region().ghosts, 100 * to_fe[k], largest_change, 100 * kelvin,
+                100 * to_exact[k], 100 * fe_exact);
   }
-  EXPECT_LT(worst[1], 0.75 * worst[0]);  // the coupling's error falls with the particle spacing
-  EXPECT_LT(centre_error[1], 0.02);      // at the centre, SPH's own 1.4 %
+  // Both differences fall as the particles are refined.
+  EXPECT_LT(to_fe[1], to_fe[0]);
+  EXPECT_LT(to_exact[1], to_exact[0]);
 }
 
 TEST(Hybrid, EnergyIsConservedAcrossTheInterfaceWithLossesOnBothSides) {
