@@ -72,13 +72,7 @@ const char* const balance_columns[] = {"time",           "fe_enthalpy_change", "
 
 sph::SphRunSummary run_hybrid(const sph::SphOptions& o, const cli::ToolContext& ctx) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
-  check_output_path(o.output, "--output");
-  if (!o.timing.empty()) {
-    check_output_path(o.timing, "--timing");
-    refuse_same_file(o.timing, "--timing",
-                     {{o.output, "--output"}, {o.output.string() + ".xmf", "the output's XDMF file"},
-                      {o.input, "--input"}, {o.resume, "--resume"}});
-  }
+  sph::check_output_paths(o);
   if (o.wall_thermal != sph::SphOptions{}.wall_thermal)
     throw InputError("--wall-thermal: with the FE solid (--fe-solid) the walls are the FE's: they take its temperature");
   if (!o.wall_material.empty()) throw InputError("--wall-material: with the FE solid the walls are of --material");

@@ -104,10 +104,7 @@ SolverHistory history_from_state(const io::SolverState& st, const fs::path& file
   return history;
 }
 
-SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-  // Every path is checked before the run: a clash found at the end would cost the run, or
-  // (the timing CSV written over the checkpoint) the run and its input.
+void check_output_paths(const SphOptions& o) {
   check_output_path(o.output, "--output");
   if (!o.timing.empty()) {
     check_output_path(o.timing, "--timing");
@@ -115,6 +112,11 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
                      {{o.output, "--output"}, {o.output.string() + ".xmf", "the output's XDMF file"},
                       {o.input, "--input"}, {o.resume, "--resume"}});
   }
+}
+
+SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  check_output_paths(o);
   SphSetup setup = setup_from(o);
   const std::size_t n = setup.particles.size();
   const int dimension = setup.settings.terms.dim;

@@ -125,6 +125,10 @@ SphSetup setup_from(const SphOptions& options);
 
 SphRunSummary run_sph(const SphOptions& options, const cli::ToolContext& context);
 
+/// Checks --output and --timing before a run (InputError): a clash found at the end would cost
+/// the run, or (the timing CSV written over the checkpoint) the run and its input.
+void check_output_paths(const SphOptions& options);
+
 /// The "run" series: its columns (heat and phase on add theirs), and a row of it for the
 /// solver's present state after step report `r` (`pairs` gathered; probes at the points given).
 void add_run_columns(io::Series& series, int dimension, bool heat, bool phase);
