@@ -18,6 +18,7 @@
 #include "io/checkpoint.hpp"
 #include "seeding/tet_locator.hpp"
 #include "sph/particle_io.hpp"
+#include "sph/scene.hpp"
 
 namespace solidus::hybrid {
 
@@ -92,14 +93,7 @@ sph::SphRunSummary run_hybrid(const sph::SphOptions& o, const cli::ToolContext& 
   const auto table = setup.settings.heat.fluid.table;  // shared: the settings move into the solver
   const auto relation = setup.settings.heat.fluid.enthalpy;
   const std::vector<fem::SurfaceLoss> losses = losses_from(o);
-  double dp = 0.0;
-  {
-    std::vector<double> volumes;
-    for (std::size_t i = 0; i < setup.particles.size(); ++i)
-      if (setup.particles.kind[i] == sph::Kind::fluid) volumes.push_back(setup.particles.mass[i] / setup.particles.rho[i]);
-    std::nth_element(volumes.begin(), volumes.begin() + std::ptrdiff_t(volumes.size() / 2), volumes.end());
-    dp = std::cbrt(volumes[volumes.size() / 2]);
-  }
+  const double dp = sph::lattice_spacing(setup.particles, 3);
   const seeding::TetLocator locator(mesh);
   ParticleRegion region = split_particle_region(mesh, locator, nodal_t, in_region, *table, *relation, dp,
                                                 setup.settings.terms.h, losses, setup.particles, file);
@@ -117,16 +111,14 @@ sph::SphRunSummary run_hybrid(const sph::SphOptions& o, const cli::ToolContext& 
     const double margin = 0.01 * (hi - lo) + 1.0;
     st.guard.temperature_lo = lo - margin;
     st.guard.temperature_hi = hi + margin;
-    // The domain: the new particles' box and a margin (the ghosts reach beyond the seed's).
-    Eigen::Vector3d a = Eigen::Vector3d::Constant(1e300), b = Eigen::Vector3d::Constant(-1e300);
-    const auto& p = setup.particles;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      a = a.cwiseMin(Eigen::Vector3d(p.x[i], p.y[i], p.z[i]));
-      b = b.cwiseMax(Eigen::Vector3d(p.x[i], p.y[i], p.z[i]));
+    // The domain: the new particles' box and the margin setup_from gives (the ghosts reach
+    // beyond the seed's particles).
+    if (o.domain.empty()) {
+      const sph::Box tight = sph::bounding_box(setup.particles, 3, 0.0);
+      double extent = 0.0;
+      for (int k = 0; k < 3; ++k) extent = std::max(extent, tight.hi[k] - tight.lo[k]);
+      st.guard.domain = sph::bounding_box(setup.particles, 3, o.domain_margin * extent + 4.0 * st.terms.h);
     }
-    const double margin_x = o.domain_margin * (b - a).maxCoeff() + 4.0 * st.terms.h;
-    if (o.domain.empty())
-      for (int k = 0; k < 3; ++k) st.guard.domain.lo[k] = a[k] - margin_x, st.guard.domain.hi[k] = b[k] + margin_x;
   }
 
   fem::HeatingSettings fe;

@@ -211,6 +211,15 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
   return p;
 }
 
+double lattice_spacing(const ParticleArrays& p, int dim) {
+  std::vector<double> volumes;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == Kind::fluid) volumes.push_back(p.mass[i] / p.rho[i]);
+  std::nth_element(volumes.begin(), volumes.begin() + std::ptrdiff_t(volumes.size() / 2), volumes.end());
+  const double v = volumes[volumes.size() / 2];
+  return dim == 3 ? std::cbrt(v) : dim == 2 ? std::sqrt(v) : v;  // correctly rounded, where pow(v, 1/3) is not
+}
+
 Box bounding_box(const ParticleArrays& p, int dim, double margin) {
   Box b;
   for (int a = 0; a < 3; ++a) {

@@ -52,4 +52,8 @@ ParticleArrays build_scene(const SceneSpec& spec, double h, const TaitEos& eos,
 /// The particles' bounding box grown by `margin` on every side (2D: z left at 0).
 Box bounding_box(const ParticleArrays& p, int dim, double margin);
 
+/// The spacing of the lattice the fluid particles came from: their median volume m/rho to the
+/// power 1/dim (a seed input's, whose spacing is not an option). Needs a fluid particle.
+double lattice_spacing(const ParticleArrays& p, int dim);
+
 }  // namespace solidus::sph

@@ -195,14 +195,7 @@ void set_up_heat(const SphOptions& o, SphSetup& s, bool from_scene) {
   ParticleArrays& p = s.particles;
   if (o.conduction_correction) {
     // The lattice's spacing: the scene's, or a seed input's from its fluid's median volume m/rho.
-    double dp = o.dp;
-    if (!from_scene) {
-      std::vector<double> volumes;
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.kind[i] == Kind::fluid) volumes.push_back(p.mass[i] / p.rho[i]);
-      std::nth_element(volumes.begin(), volumes.begin() + std::ptrdiff_t(volumes.size() / 2), volumes.end());
-      dp = std::pow(volumes[volumes.size() / 2], 1.0 / s.settings.terms.dim);
-    }
+    const double dp = from_scene ? o.dp : lattice_spacing(p, s.settings.terms.dim);
     heat.conduction_factor = 1.0 / lattice_conduction_moment(s.settings.terms.dim, s.settings.terms.kernel,
                                                              s.settings.terms.h, dp);
   }
