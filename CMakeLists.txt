@@ -17,6 +17,9 @@ option(SOLIDUS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # -DSOLIDUS_SKIP="sph;solidus-sph" while one of them is being rewritten.
 set(SOLIDUS_SKIP "" CACHE STRING "Folder names to leave out of the build")
 option(SOLIDUS_WITH_OPENVDB "Build the porosity tool (needs OpenVDB)" ON)
+# solidus-sph across processes (mpirun -np N; docs/sph.md#several-processes-mpi): Open MPI from
+# Debian (libopenmpi-dev). Off by default: the build without MPI is the one of the README.
+option(SOLIDUS_MPI "Build solidus-sph for MPI (needs libopenmpi-dev)" OFF)
 # Sanitizers for every target (tests/run-sanitizers.sh builds build-asan with address,undefined).
 # Undefined behaviour stops the program, so a test cannot pass over it with a printed warning.
 set(SOLIDUS_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
@@ -41,6 +44,9 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+if(SOLIDUS_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
 # SuiteSparse 5.x on Debian 12 ships no CMake config: locate CHOLMOD directly.

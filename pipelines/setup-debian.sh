@@ -21,6 +21,8 @@ PACKAGES=(
   libopenvdb-dev libopenvdb-tools libboost-iostreams-dev libtbb-dev libblosc-dev  # porosity grids (vdb_print)
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   libssl-dev             # SHA-256 of input checkpoints (OpenSSL's EVP)
+  libopenmpi-dev openmpi-bin  # the MPI build of solidus-sph (SOLIDUS_MPI), which CI builds and tests
+  ccache                 # pipelines/build.sh: the MPI build shares the serial build's objects
   python3-h5py python3-numpy python3-matplotlib  # docs: reading checkpoints without our code, charts
 )
 

@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
-# The test command (README): installs what is missing, builds, runs the whole suite with ctest.
+# The test command (README): installs what is missing, builds (with and without MPI), runs the
+# whole suite with ctest, then the MPI build's tests (label mpi: mpirun on 1 to 4 processes).
 set -euo pipefail
 # libgomp spins idle threads by default, which on a shared 2-core machine makes 2-thread runs
 # up to 10x slower than 1-thread ones (docs/performance.md, "Threads on a shared machine"); passive waiting costs nothing measurable here.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$top/pipelines/setup-debian.sh"
-bash "$top/pipelines/build.sh"
+bash "$top/pipelines/build.sh" --mpi
 cd "$top/build"
-ctest --output-on-failure -j "${SOLIDUS_JOBS:-$(nproc)}" --timeout 1200
+status=0
+ctest --output-on-failure -j "${SOLIDUS_JOBS:-$(nproc)}" --timeout 1200 || status=$?
+cd "$top/build-mpi"
+ctest --output-on-failure -L mpi --timeout 1200 || status=1
+exit $status

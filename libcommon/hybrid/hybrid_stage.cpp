@@ -10,6 +10,7 @@
 #include "cli/run_control.hpp"
 #include "core/atomic_output.hpp"
 #include "core/error.hpp"
+#include "parallel/communicator.hpp"
 #include "core/format.hpp"
 #include "core/interrupt.hpp"
 #include "core/units.hpp"
@@ -74,6 +75,9 @@ const char* const balance_columns[] = {"time",           "fe_enthalpy_change", "
 sph::SphRunSummary run_hybrid(const sph::SphOptions& o, const cli::ToolContext& ctx) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   sph::check_output_paths(o);
+  // The FE solve is one process's (CHOLMOD): the coupled stage does not split the particles.
+  if (!parallel::Communicator::world().alone())
+    throw InputError("--fe-solid: the hybrid stage runs on one process (run it without mpirun, or with --fe-solid off)");
   if (o.wall_thermal != sph::SphOptions{}.wall_thermal)
     throw InputError("--wall-thermal: with the FE solid (--fe-solid) the walls are the FE's: they take its temperature");
   if (!o.wall_material.empty()) throw InputError("--wall-material: with the FE solid the walls are of --material");

@@ -5,6 +5,7 @@
 add_library(solidus_sph STATIC
   blowup_guard.cpp
   boundaries.cpp
+  domain_decomposition.cpp
   flow_rates.cpp
   kernels.cpp
   neighbour_search.cpp
@@ -19,7 +20,7 @@ add_library(solidus_sph STATIC
   time_stepping.cpp
 )
 target_include_directories(solidus_sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(solidus_sph PUBLIC solidus_common OpenMP::OpenMP_CXX)
+target_link_libraries(solidus_sph PUBLIC solidus_common solidus_parallel OpenMP::OpenMP_CXX)
 # sqrt without errno lets the pair loop vectorise; no other fast-math (results stay IEEE).
 target_compile_options(solidus_sph PRIVATE -fno-math-errno)
 

@@ -15,6 +15,7 @@ void PairView::resize(std::size_t n) {
     a->resize(n + padding, 0.0f);
   rho.resize(n + padding, 1.0f);
   gathers.resize(n, 1);
+  halo.resize(n, 0);
 }
 
 void FlowRates::resize(std::size_t n) {
@@ -108,7 +109,7 @@ template <class Call>
 void in_build(PairLoopBuild b, const CellList& cells, const PairView& view, Call&& call) {
   if (!pair_loop_build_supported(b))
     throw InputError("pair loop: the " + to_string(b) + " build does not run on this processor");
-  if (view.x.size() < cells.order.size() + PairView::padding)
+  if (view.x.size() < cells.order.size() + PairView::padding || view.halo.size() < cells.order.size())
     throw RunError("pair loop: the particle view holds fewer entries than the cell list needs");
 #if defined(__x86_64__) && defined(SOLIDUS_SPH_X86_BUILDS)
   if (b == PairLoopBuild::avx512) return call.template operator()<PairLoopBuild::avx512>();

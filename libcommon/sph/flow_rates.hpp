@@ -38,6 +38,9 @@ struct PairView {
   // 0 for a boundary particle with neither fluid nor moving particles within its support: all
   // its pair terms are exactly zero (v_ij = 0 between fixed walls), so the loop skips it.
   std::vector<std::uint8_t> gathers;
+  // 1 for a halo particle (another process's, domain_decomposition.hpp): its owner computes its
+  // rates, so here it is only a neighbour and gathers nothing.
+  std::vector<std::uint8_t> halo;
   void resize(std::size_t n);
   /// Fluid, or moving: a particle whose flow terms with a wall particle at rest need not vanish.
   bool moves(std::size_t k) const { return fluid[k] != 0.0f || vx[k] != 0.0f || vy[k] != 0.0f || vz[k] != 0.0f; }

@@ -68,6 +68,21 @@ void CellList::build(const ParticleArrays& p, const CellGrid& grid) {
     order[k] = std::uint32_t(i);
     cell[k] = c;
   }
+  // Each cell's particles by id, whatever their memory order: a particle's sums then run over
+  // the same particles in the same order on any number of processes (domain_decomposition.hpp)
+  // and after any reordering. Insertion sort: a cell holds a few tens of particles, and after
+  // a space-filling reorder (which keeps ids in order within a cell) they are nearly sorted.
+  // (A list of positions alone, without ids, keeps memory order within a cell.)
+  const std::uint64_t* id = p.id.data();
+  if (p.id.size() != n) return;
+#pragma omp parallel for schedule(static)
+  for (std::size_t c = 0; c < nc; ++c)
+    for (std::uint32_t k = start[c] + 1; k < start[c + 1]; ++k) {
+      const std::uint32_t m = order[k];
+      std::uint32_t j = k;
+      for (; j > start[c] && id[order[j - 1]] > id[m]; --j) order[j] = order[j - 1];
+      order[j] = m;
+    }
 }
 
 namespace {
@@ -106,8 +121,10 @@ std::vector<std::uint32_t> space_filling_order(const ParticleArrays& p, const Ce
   }
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  // Ties (one cell) by id, the order the cell list keeps within a cell.
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return key[a] < key[b] || (key[a] == key[b] && p.id[a] < p.id[b]);
+  });
   return order;
 }
 

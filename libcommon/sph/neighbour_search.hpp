@@ -2,15 +2,17 @@
 /// @brief Neighbour search: a cell-linked list over a fixed grid of cells of side 2h / reach
 /// (`--cells-per-support`; 1 by default: cells of side 2h, the kernel support, so the 3^dim
 /// cells around a particle cover it; 2: cells of side h, 5^dim cells, fewer candidates but
-/// more, shorter rows), built each force evaluation by a stable counting sort, and the periodic
+/// more, shorter rows), built each force evaluation by a counting sort by cell, then by id within
+/// each cell, and the periodic
 /// reordering of the particle arrays along a space-filling (Morton / Z-order) curve of cells.
 ///
 /// Cells are numbered x-fastest, so the cells of a neighbourhood row (dx = -reach .. reach) are
 /// one contiguous range of the cell-sorted arrays: (2 reach + 1)^(dim - 1) ranges per particle.
 /// CellList numbers only the window of cells its particles occupy.
 /// The Morton reorder keeps particles that are close in space close in memory, so the gather
-/// into cell order and the scatter back are cache-friendly. Both sorts are stable, so the
-/// order, and hence every sum, is the same for any thread count.
+/// into cell order and the scatter back are cache-friendly. The cell order (cell, then id) does
+/// not depend on the memory order, so every sum is the same for any thread count, after any
+/// reorder, and on any number of processes (domain_decomposition.hpp).
 #include <cstdint>
 #include <vector>
 
@@ -92,8 +94,7 @@ class CellList {
   std::vector<std::uint32_t> fill_;
 };
 
-/// The permutation that orders particles along the Morton curve of their cells (stable:
-/// particles of one cell keep their relative order).
+/// The permutation that orders particles along the Morton curve of their cells, by id within a cell.
 std::vector<std::uint32_t> space_filling_order(const ParticleArrays& p, const CellGrid& grid);
 
 }  // namespace solidus::sph

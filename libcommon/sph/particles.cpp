@@ -29,7 +29,7 @@ void ParticleArrays::push_back(double px, double py, double pz, double m, double
 
 void ParticleArrays::permute(const std::vector<std::uint32_t>& order) {
   for_each_field(*this, [&order](const FieldInfo&, auto& a) {
-    std::remove_reference_t<decltype(a)> scratch(a.size());
+    std::remove_reference_t<decltype(a)> scratch(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
     a.swap(scratch);
   });

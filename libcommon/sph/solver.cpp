@@ -38,6 +38,13 @@ FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, Solver
   grid_ = CellGrid(s_.guard.domain, 2.0 * s_.terms.h / s_.terms.cells_per_support, s_.terms.dim);
   if (p_.size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
     throw InputError("particles: more than 2^32 - 1 particles");
+  total_ = p_.size();
+  if (!s_.comm.alone()) {
+    // Every process was given every particle: each keeps its slab's.
+    slabs_.emplace(s_.comm, grid_, s_.terms.cells_per_support);
+    slabs_->distribute(p_);
+  }
+  owned_ = p_.size();
   const std::size_t n = p_.size();
   for (auto* a : {&ax_, &ay_, &az_, &drho_, &visc_max_}) a->assign(n, 0.0);
   if (s_.integrator == Integrator::symplectic)
@@ -57,7 +64,7 @@ FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, Solver
     // Walls that are insulated or fixed keep their enthalpy: only the fluid's is stepped.
     fields_.push_back({&ParticleArrays::enthalpy, nullptr, &FlowSolver::dh_, &FlowSolver::h0_,
                        s_.heat.walls != WallThermal::conducting ? Over::fluid : Over::all, false});
-    if (!s_.flow && !(thermal_limit(nullptr) < std::numeric_limits<double>::infinity()))
+    if (!s_.flow && !(s_.comm.min(thermal_limit(nullptr)) < std::numeric_limits<double>::infinity()))
       throw InputError("--flow: off, and no particle conducts (every conductivity is 0): nothing to solve");
   }
   if (s_.phase.on) {
@@ -84,7 +91,7 @@ void FlowSolver::update_regime() {
     bool wake = false;
     for (std::size_t i = 0; i < n && !wake; ++i)
       wake = p_.kind[i] == Kind::fluid && std::abs(p_.rho_ref[i] - p_.rest_rho_ref[i]) > s_.rest.density_change * p_.rest_rho_ref[i];
-    if (wake) {
+    if (s_.comm.any(wake)) {
       h_.heat_only = false;
       h_.calm_steps = 0;
     }
@@ -93,6 +100,7 @@ void FlowSolver::update_regime() {
   double v2_max = 0.0;
   for (std::size_t i = 0; i < n; ++i)
     if (moves(i)) v2_max = std::max(v2_max, p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]);
+  v2_max = s_.comm.max(v2_max);
   h_.calm_steps = v2_max < s_.rest.speed * s_.rest.speed ? h_.calm_steps + 1 : 0;
   if (h_.calm_steps < s_.rest.steps) return;
   // At rest: what little speed is left is dropped (at most the rest speed), so that positions
@@ -126,20 +134,24 @@ void FlowSolver::update_phase() {
 }
 
 void FlowSolver::count_wall_heat(double dt) {
-  double q = 0.0;
-  const bool each = !wall_heat_by_id_.empty();
-  for (std::size_t i = 0, n = p_.size(); i < n; ++i)
-    if (p_.kind[i] != Kind::fluid) {
-      q += p_.mass[i] * dh_[i];
-      if (each) wall_heat_by_id_[p_.id[i]] += dt * p_.mass[i] * dh_[i];
+  const bool each = !wall_heat_by_id_.empty(), sources = !source_by_id_.empty();
+  // Sum 0: the heat rate of the walls; 1: the coupled solver's sources (this process's particles).
+  parallel::ReproducibleSums sums(2);
+  auto terms = [&](auto&& take) {
+    for (std::size_t i = 0; i < owned_; ++i) {
+      if (p_.kind[i] != Kind::fluid) take(0, p_.mass[i] * dh_[i]);
+      else if (sources) take(1, source_by_id_[p_.id[i]]);
     }
-  h_.wall_heat += dt * q;
-  if (!source_by_id_.empty()) {
-    double s = 0.0;
-    for (std::size_t i = 0, n = p_.size(); i < n; ++i)
-      if (p_.kind[i] == Kind::fluid) s += source_by_id_[p_.id[i]];
-    h_.source_heat += dt * s;
-  }
+  };
+  terms([&](std::size_t k, double t) { sums.bound(k, t); });
+  sums.agree_bounds(s_.comm);
+  terms([&](std::size_t k, double t) { sums.add(k, t); });
+  const std::vector<double> q = sums.finish(s_.comm);
+  if (each)
+    for (std::size_t i = 0; i < owned_; ++i)
+      if (p_.kind[i] != Kind::fluid) wall_heat_by_id_[p_.id[i]] += dt * p_.mass[i] * dh_[i];
+  h_.wall_heat += dt * q[0];
+  if (sources) h_.source_heat += dt * q[1];
 }
 
 namespace {
@@ -152,6 +164,7 @@ std::uint64_t largest_id(const ParticleArrays& p) {
 
 void FlowSolver::set_wall_temperatures(const std::vector<double>& by_id) {
   if (!s_.heat.on()) throw std::logic_error("FlowSolver::set_wall_temperatures: heat is off");
+  if (slabs_) throw std::logic_error("FlowSolver::set_wall_temperatures: a coupled solver runs on one process");
   for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
     if (p_.kind[i] == Kind::fluid || p_.id[i] >= by_id.size() || std::isnan(by_id[p_.id[i]])) continue;
     p_.temperature[i] = by_id[p_.id[i]];
@@ -161,6 +174,7 @@ void FlowSolver::set_wall_temperatures(const std::vector<double>& by_id) {
 
 void FlowSolver::set_heat_source(std::vector<double> by_id) {
   if (!s_.heat.on()) throw std::logic_error("FlowSolver::set_heat_source: heat is off");
+  if (slabs_) throw std::logic_error("FlowSolver::set_heat_source: a coupled solver runs on one process");
   if (by_id.size() <= largest_id(p_)) by_id.resize(largest_id(p_) + 1, 0.0);
   source_by_id_ = std::move(by_id);
 }
@@ -184,7 +198,8 @@ void FlowSolver::fill_heat_view() {
   const std::size_t n = p_.size();
   // Only differences enter Eq. 8: relative to the minimum, float keeps ~1e-5 K of a 100 K span.
   double t_min = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < n; ++i) t_min = std::min(t_min, p_.temperature[i]);
+  for (std::size_t i = 0; i < owned_; ++i) t_min = std::min(t_min, p_.temperature[i]);
+  t_min = s_.comm.min(t_min);  // of every process's particles, as on one
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t m = cells_.order[k];
@@ -196,7 +211,7 @@ void FlowSolver::fill_heat_view() {
 
 double FlowSolver::thermal_limit(std::size_t* at) const {
   const double ch2 = s_.heat.dt_factor * s_.terms.h * s_.terms.h;
-  const std::size_t n = p_.size();
+  const std::size_t n = owned_;
   Min limit;
 #pragma omp parallel
   {
@@ -224,7 +239,55 @@ void FlowSolver::update_temperatures() {
 }
 
 std::optional<BlowUp> FlowSolver::check() const {
-  return check_state(p_, s_.guard, h_.step, h_.time);
+  return agree(check_state(p_, s_.guard, h_.step, h_.time));
+}
+
+std::optional<BlowUp> FlowSolver::agree(std::optional<BlowUp> local) const {
+  if (!slabs_) return local;
+  const std::vector<std::int64_t> found = s_.comm.all_gather({local ? 1 : 0});
+  const auto first = std::find(found.begin(), found.end(), 1);
+  if (first == found.end()) return std::nullopt;
+  std::vector<char> bytes;
+  if (local) {
+    bytes.assign(local->criterion.begin(), local->criterion.end());
+    bytes.push_back('\n');
+    bytes.insert(bytes.end(), local->message.begin(), local->message.end());
+  }
+  bytes = s_.comm.broadcast(std::move(bytes), int(first - found.begin()));
+  const auto cut = std::find(bytes.begin(), bytes.end(), '\n');
+  return BlowUp{std::string(bytes.begin(), cut), std::string(cut == bytes.end() ? cut : cut + 1, bytes.end())};
+}
+
+ParticleArrays FlowSolver::gathered_particles() const {
+  if (slabs_) return slabs_->gather(p_);
+  ParticleArrays all = p_;
+  all.permute(id_order(all));
+  return all;
+}
+
+void FlowSolver::size_scratch() {
+  const std::size_t n = p_.size();
+  for (auto* a : {&ax_, &ay_, &az_, &drho_, &visc_max_}) a->resize(n, 0.0);
+  if (s_.integrator == Integrator::symplectic)
+    for (auto* a : {&x0_, &y0_, &z0_, &vx0_, &vy0_, &vz0_, &rho0_}) a->resize(n, 0.0);
+  if (s_.heat.on()) {
+    dh_.resize(n, 0.0);
+    if (s_.integrator == Integrator::symplectic) h0_.resize(n, 0.0);
+  }
+  view_.resize(n);
+  rates_.resize(n);
+  work_.resize(owned_, 0);
+}
+
+void FlowSolver::attach_halo() {
+  if (!slabs_) return;
+  p_.resize(owned_);  // the previous evaluation's halo
+  slabs_->attach_halo(p_);
+  size_scratch();
+}
+
+void FlowSolver::drop_halo() {
+  if (slabs_) p_.resize(owned_);
 }
 
 void FlowSolver::mark_gathering_particles() {
@@ -263,6 +326,7 @@ void FlowSolver::mark_gathering_particles() {
 }
 
 std::int64_t FlowSolver::evaluate_rates() {
+  attach_halo();
   const std::size_t n = p_.size();
   cells_.build(p_, grid_);
   const double lx = s_.guard.domain.lo[0], ly = s_.guard.domain.lo[1],
@@ -294,13 +358,19 @@ std::int64_t FlowSolver::evaluate_rates() {
     // A rigid solid acts on the flow as a wall of its own material (a dynamic boundary particle).
     view_.fluid[k] = moves(m) ? 1.0f : 0.0f;
     view_.nu[k] = float(p_.nu[m]);
+    view_.halo[k] = m >= owned_ ? 1 : 0;
   }
   const bool heat = s_.heat.on();
   if (heat) fill_heat_view();
   if (!flowing()) {
-    const std::int64_t pairs = compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
-#pragma omp parallel for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) dh_[cells_.order[k]] = double(heat_rates_.dh_dt[k]);
+    std::int64_t pairs = compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
+    if (slabs_) pairs = 0;  // this process's particles' only, below
+#pragma omp parallel for schedule(static) reduction(+ : pairs)
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t m = cells_.order[k];
+      dh_[m] = double(heat_rates_.dh_dt[k]);
+      if (slabs_ && m < owned_) pairs += heat_rates_.neighbours[k];
+    }
     add_heat_sources();
     return pairs;
   }
@@ -321,7 +391,11 @@ std::int64_t FlowSolver::evaluate_rates() {
     drho_[m] = double(rates_.drho[k]);
     visc_max_[m] = double(rates_.visc_max[k]);
     if (heat) dh_[m] = double(heat_rates_.dh_dt[k]);
-    pairs += rates_.neighbours[k];
+    // The halo's rates are of partial neighbourhoods: their owners compute them.
+    if (m < owned_) {
+      pairs += rates_.neighbours[k];
+      if (slabs_) work_[m] = rates_.neighbours[k];
+    }
   }
   if (heat) add_heat_sources();
   return pairs;
@@ -332,13 +406,16 @@ DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
   std::size_t thermal_at = 0;
   if (s_.heat.on()) c.thermal = thermal_limit(&thermal_at);
   if (!flowing()) {
+    const double here = c.thermal;
+    c.thermal = s_.comm.min(c.thermal);
+    binding_here_ = here == c.thermal;
     if (binding_particle) *binding_particle = thermal_at;
     return c;
   }
   // Minima over particles in parallel; the first particle attaining a minimum is reported, so
   // the result is the same for any thread count.
   const double h = s_.terms.h;
-  const std::size_t n = p_.size();
+  const std::size_t n = owned_;
   Min force, acoustic;
   double nu_max = 0.0;
 #pragma omp parallel
@@ -365,13 +442,21 @@ DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
       nu_max = std::max(nu_max, nu);
     }
   }
-  c.force = force.value;
-  c.acoustic_viscous = acoustic.value;
+  // Over every process: each limit is a minimum, the same whatever the split.
+  const double thermal_here = c.thermal;
+  c.thermal = s_.comm.min(c.thermal);
+  c.force = s_.comm.min(force.value);
+  c.acoustic_viscous = s_.comm.min(acoustic.value);
+  nu_max = s_.comm.max(nu_max);
   // The most viscous particle sets the explicit viscous limit.
   if (nu_max > 0.0) c.viscous = 0.125 * h * h / nu_max;
+  const bool thermal_binds = choose_dt(c, s_.cfl).binding == DtCriterion::thermal;
+  binding_here_ = thermal_binds ? thermal_here == c.thermal
+                  : c.force <= c.acoustic_viscous ? force.value == c.force
+                                                  : acoustic.value == c.acoustic_viscous;
   if (binding_particle) {
     *binding_particle = c.force <= c.acoustic_viscous ? force.at : acoustic.at;
-    if (choose_dt(c, s_.cfl).binding == DtCriterion::thermal) *binding_particle = thermal_at;
+    if (thermal_binds) *binding_particle = thermal_at;
   }
   return c;
 }
@@ -385,7 +470,14 @@ void FlowSolver::add_heat_sources() {
 }
 
 std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool land) {
-  if (s_.reorder_every > 0 && h_.step % s_.reorder_every == 0) p_.permute(space_filling_order(p_, grid_));
+  if (s_.reorder_every > 0 && h_.step % s_.reorder_every == 0) {
+    if (slabs_) {  // the cuts follow the work, and the particles their slabs
+      slabs_->rebalance(p_, work_);
+      owned_ = p_.size();
+      work_.assign(owned_, 0);
+    }
+    p_.permute(space_filling_order(p_, grid_));
+  }
   report = StepReport{};
   report.pairs = evaluate_rates();
   report.force_evaluations = 1;
@@ -395,8 +487,18 @@ std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool
   if (lands) choice.dt = until - h_.time;
   report.dt = choice.dt;
   report.binding = choice.binding;
-  if (auto bad = check_dt(choice.dt, s_.guard, p_, binding_particle, h_.step, h_.time, to_string(choice.binding)))
+  if (!(choice.dt >= s_.guard.dt_floor && std::isfinite(choice.dt))) {
+    // The time step is every process's: the one holding the binding particle names it.
+    std::optional<BlowUp> bad;
+    if (!slabs_ || binding_here_)
+      bad = check_dt(choice.dt, s_.guard, p_, binding_particle, h_.step, h_.time, to_string(choice.binding));
+    bad = agree(bad);
+    drop_halo();
+    if (!bad)  // no process could name the particle (criteria that are not numbers)
+      bad = BlowUp{"time step collapse", "blow-up: time step collapse: dt = " + std::to_string(choice.dt) + " s (" +
+                                             to_string(choice.binding) + " criterion) at step " + std::to_string(h_.step)};
     return bad;
+  }
   if (s_.integrator == Integrator::verlet)
     verlet_step(choice.dt);
   else
@@ -404,8 +506,10 @@ std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool
   ++h_.step;
   if (lands) h_.time = until;  // exactly, not to the rounding of time + (until - time)
   report.heat_only = h_.heat_only;
+  drop_halo();
+  if (slabs_) report.pairs = s_.comm.sum(report.pairs);
   if (s_.rest.on()) update_regime();
-  return check_state(p_, s_.guard, h_.step, h_.time);
+  return agree(check_state(p_, s_.guard, h_.step, h_.time));
 }
 
 void FlowSolver::update_derived_state(double t) {
@@ -418,7 +522,7 @@ void FlowSolver::update_derived_state(double t) {
 }
 
 void FlowSolver::verlet_step(double dt) {
-  const std::size_t n = p_.size();
+  const std::size_t n = owned_;  // the halo is its owners' to step
   const bool first_order = s_.verlet_correction_every <= 1 || h_.step % s_.verlet_correction_every == 0;
   // Positions first: they take the velocity at n.
   const double half_dt2 = 0.5 * dt * dt;
@@ -454,7 +558,7 @@ void FlowSolver::verlet_step(double dt) {
 }
 
 void FlowSolver::symplectic_step(double dt, StepReport& report) {
-  const std::size_t n = p_.size();
+  const std::size_t n = owned_;  // the halo is its owners' to step (and comes anew for the corrector)
   const double hdt = 0.5 * dt;
   // Predictor: half a step with the rates at n (positions first: they take the velocity at n).
 #pragma omp parallel for schedule(static)
@@ -517,14 +621,25 @@ StateSummary FlowSolver::summary() const {
   StateSummary s;
   s.min_density = std::numeric_limits<double>::infinity();
   s.max_density = -std::numeric_limits<double>::infinity();
+  parallel::ReproducibleSums energy(1);
+  auto kinetic = [&](auto&& take) {
+    for (std::size_t i = 0, n = p_.size(); i < n; ++i)
+      if (p_.kind[i] == Kind::fluid)
+        take(0, 0.5 * p_.mass[i] * (p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]));
+  };
   for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
     s.min_density = std::min(s.min_density, p_.rho[i]);
     s.max_density = std::max(s.max_density, p_.rho[i]);
     if (p_.kind[i] != Kind::fluid) continue;
-    const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
-    s.kinetic_energy += 0.5 * p_.mass[i] * v2;
-    s.max_speed = std::max(s.max_speed, std::sqrt(v2));
+    s.max_speed = std::max(s.max_speed, std::sqrt(p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i]));
   }
+  kinetic([&](std::size_t k, double t) { energy.bound(k, t); });
+  energy.agree_bounds(s_.comm);
+  kinetic([&](std::size_t k, double t) { energy.add(k, t); });
+  s.kinetic_energy = energy.finish(s_.comm)[0];
+  s.min_density = s_.comm.min(s.min_density);
+  s.max_density = s_.comm.max(s.max_density);
+  s.max_speed = s_.comm.max(s.max_speed);
   return s;
 }
 
@@ -536,21 +651,35 @@ HeatSummary FlowSolver::heat_summary() const {
   HeatSummary s;
   s.min_temperature = std::numeric_limits<double>::infinity();
   s.max_temperature = -std::numeric_limits<double>::infinity();
-  double fluid_mass = 0.0, liquid_mass = 0.0;
+  enum { enthalpy, mushy, fluid_mass, liquid_mass, void_volume, sums };
+  parallel::ReproducibleSums total(sums);
+  auto terms = [&](auto&& take) {
+    for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
+      const double t = p_.temperature[i], m = p_.mass[i];
+      take(enthalpy, m * p_.enthalpy[i]);
+      const materials::Material& mat = *material_of(i).table;
+      if (t > mat.solidus && t < mat.liquidus) take(mushy, m / p_.rho[i]);
+      if (p_.kind[i] != Kind::fluid) continue;
+      take(fluid_mass, m);
+      take(liquid_mass, m * mat.liquid_fraction(t));
+      take(void_volume, p_.void_fraction[i] * m / p_.rho[i]);
+    }
+  };
   for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
-    const double t = p_.temperature[i], m = p_.mass[i];
-    s.min_temperature = std::min(s.min_temperature, t);
-    s.max_temperature = std::max(s.max_temperature, t);
-    s.total_enthalpy += m * p_.enthalpy[i];
-    const materials::Material& mat = *material_of(i).table;
-    if (t > mat.solidus && t < mat.liquidus) s.mushy_volume += m / p_.rho[i];
-    if (p_.kind[i] != Kind::fluid) continue;
-    fluid_mass += m;
-    liquid_mass += m * mat.liquid_fraction(t);
-    s.void_volume += p_.void_fraction[i] * m / p_.rho[i];
+    s.min_temperature = std::min(s.min_temperature, p_.temperature[i]);
+    s.max_temperature = std::max(s.max_temperature, p_.temperature[i]);
   }
-  s.liquid_fraction = fluid_mass > 0.0 ? liquid_mass / fluid_mass : 0.0;
-  s.solid_fraction = fluid_mass > 0.0 ? 1.0 - s.liquid_fraction : 0.0;
+  terms([&](int k, double t) { total.bound(std::size_t(k), t); });
+  total.agree_bounds(s_.comm);
+  terms([&](int k, double t) { total.add(std::size_t(k), t); });
+  const std::vector<double> sum = total.finish(s_.comm);
+  s.min_temperature = s_.comm.min(s.min_temperature);
+  s.max_temperature = s_.comm.max(s.max_temperature);
+  s.total_enthalpy = sum[enthalpy];
+  s.mushy_volume = sum[mushy];
+  s.void_volume = sum[void_volume];
+  s.liquid_fraction = sum[fluid_mass] > 0.0 ? sum[liquid_mass] / sum[fluid_mass] : 0.0;
+  s.solid_fraction = sum[fluid_mass] > 0.0 ? 1.0 - s.liquid_fraction : 0.0;
   s.wall_heat = h_.wall_heat;
   return s;
 }
@@ -562,18 +691,25 @@ namespace solidus::sph {
 double FlowSolver::probe_temperature(const std::array<double, 3>& x) const {
   const int dim = s_.terms.dim;
   const double h = s_.terms.h;
+  // Reproducible sums: the same reading whatever the particles' order or process.
   auto weighted = [&](auto kernel) {
     const double reach2 = 4.0 * h * h;
-    double sum_w = 0.0, sum_wt = 0.0;
-    for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
-      const double dx = p_.x[i] - x[0], dy = p_.y[i] - x[1], dz = dim == 3 ? p_.z[i] - x[2] : 0.0;
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= reach2) continue;
-      const double w = p_.mass[i] / p_.rho[i] * double(kernel.value(float(std::sqrt(r2))));
-      sum_w += w;
-      sum_wt += w * p_.temperature[i];
-    }
-    return sum_w > 0.0 ? sum_wt / sum_w : std::numeric_limits<double>::quiet_NaN();
+    parallel::ReproducibleSums sums(2);  // sum V W, sum V W T
+    auto terms = [&](auto&& take) {
+      for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
+        const double dx = p_.x[i] - x[0], dy = p_.y[i] - x[1], dz = dim == 3 ? p_.z[i] - x[2] : 0.0;
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= reach2) continue;
+        const double w = p_.mass[i] / p_.rho[i] * double(kernel.value(float(std::sqrt(r2))));
+        take(0, w);
+        take(1, w * p_.temperature[i]);
+      }
+    };
+    terms([&](std::size_t k, double t) { sums.bound(k, t); });
+    sums.agree_bounds(s_.comm);
+    terms([&](std::size_t k, double t) { sums.add(k, t); });
+    const std::vector<double> sum = sums.finish(s_.comm);
+    return sum[0] > 0.0 ? sum[1] / sum[0] : std::numeric_limits<double>::quiet_NaN();
   };
   const bool wendland = s_.terms.kernel == KernelType::wendland_c2;
   if (dim == 2) return wendland ? weighted(WendlandC2<2>(h)) : weighted(CubicSpline<2>(h));

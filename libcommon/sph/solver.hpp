@@ -18,8 +18,10 @@
 #include <vector>
 
 #include "materials/material.hpp"
+#include "parallel/communicator.hpp"
 #include "sph/blowup_guard.hpp"
 #include "sph/boundaries.hpp"
+#include "sph/domain_decomposition.hpp"
 #include "sph/eos.hpp"
 #include "sph/flow_rates.hpp"
 #include "sph/neighbour_search.hpp"
@@ -107,6 +109,10 @@ struct SolverSettings {
   // scene with nothing to flow; dt is then the thermal limit alone).
   bool flow = true;
   RestSettings rest;
+  // The processes that share the particles (domain_decomposition.hpp); one by default. With more,
+  // each holds the particles of its slab, and every member below that reads the whole state
+  // (summaries, probes, gathered_particles, check) is collective.
+  parallel::Communicator comm;
 };
 
 /// What one step did (for the run series and the progress line).
@@ -118,14 +124,14 @@ struct StepReport {
   bool heat_only = false;        // the step solved heat alone (RestSettings)
 };
 
-/// Whole-state summaries (serial sums in memory order: deterministic).
+/// Whole-state summaries (parallel::ReproducibleSums: the same for any order, thread or process count).
 struct StateSummary {
   double kinetic_energy = 0.0;  // J (fluid), per metre of depth in 2D
   double max_speed = 0.0;       // m/s (fluid)
   double min_density = 0.0, max_density = 0.0;  // kg/m^3 (all particles)
 };
 
-/// The heat summaries (heat on; all particles unless said otherwise; serial sums in memory order).
+/// The heat summaries (heat on; all particles unless said otherwise; reproducible sums).
 struct HeatSummary {
   double min_temperature = 0.0, max_temperature = 0.0;  // K
   double total_enthalpy = 0.0;   // J, sum m H (per metre of depth in 2D)
@@ -156,7 +162,13 @@ class FlowSolver {
   void set_heat_source(std::vector<double> by_id);
   std::vector<double> take_wall_heat_by_id();
 
+  /// This process's particles (all of them on one process), in memory order.
   const ParticleArrays& particles() const { return p_; }
+  /// Every particle, in id order, on process 0 (empty on the others); collective.
+  ParticleArrays gathered_particles() const;
+  std::size_t particle_count() const { return total_; }  // over every process
+  /// The decomposition over processes (null on one).
+  const SlabDecomposition* decomposition() const { return slabs_ ? &*slabs_ : nullptr; }
   std::int64_t step() const { return h_.step; }
   double time() const { return h_.time; }
   const SolverHistory& history() const { return h_; }
@@ -168,8 +180,15 @@ class FlowSolver {
   double probe_temperature(const std::array<double, 3>& x) const;
   /// Checks the state as it is (the initial state, before the first step).
   std::optional<BlowUp> check() const;
+  /// A blow-up found on some process, on every process (the first process's that found one).
+  std::optional<BlowUp> agree(std::optional<BlowUp> local) const;
 
  private:
+  // With several processes: this process's particles, then the halo (attach_halo), the scratch
+  // arrays sized to them; drop_halo() leaves this process's particles alone again.
+  void attach_halo();
+  void drop_halo();
+  void size_scratch();
   // Builds the cell list, gathers the float view, runs the pair loop and scatters the rates
   // (plus gravity) to ax_, ay_, az_, drho_ in memory order. Returns the pairs gathered.
   std::int64_t evaluate_rates();
@@ -236,6 +255,11 @@ class FlowSolver {
   std::vector<double> ax_, ay_, az_, drho_, visc_max_, dh_;
   std::vector<double> x0_, y0_, z0_, vx0_, vy0_, vz0_, rho0_, h0_;  // symplectic: state at n
   std::vector<double> wall_heat_by_id_, source_by_id_;  // the coupled solver's (by particle id)
+  std::optional<SlabDecomposition> slabs_;  // several processes
+  std::size_t owned_ = 0;                   // p_'s first owned_ particles are this process's; the halo follows
+  std::size_t total_ = 0;                   // particles over every process
+  std::vector<std::int64_t> work_;          // pairs each owned particle gathered (rebalancing)
+  mutable bool binding_here_ = true;        // criteria(): this process holds the binding particle
 };
 
 }  // namespace solidus::sph

@@ -47,7 +47,7 @@ void add_run_columns(io::Series& series, int dimension, bool heat, bool phase) {
 
 std::vector<double> run_row(const FlowSolver& solver, const StepReport& r, std::int64_t pairs,
                             const std::vector<std::array<double, 3>>& probes) {
-  const std::size_t n = solver.particles().size();
+  const std::size_t n = solver.particle_count();
   const StateSummary s = solver.summary();
   std::vector<double> row = {double(solver.step()), solver.time(), r.dt, double(int(r.binding)), s.kinetic_energy,
                              s.max_speed,
@@ -63,16 +63,19 @@ std::vector<double> run_row(const FlowSolver& solver, const StepReport& r, std::
   return row;
 }
 
-io::SolverState flow_solver_state(const FlowSolver& solver) {
+io::SolverState flow_solver_state(const FlowSolver& solver) { return flow_solver_state(solver, solver.gathered_particles()); }
+
+io::SolverState flow_solver_state(const FlowSolver& solver, const ParticleArrays& all) {
   io::SolverState st;
-  save_state(solver.particles(), st);
+  save_state(all, st);
   const SolverHistory& h = solver.history();
   st.reals["time"] = {h.time};
   st.integers["step"] = {h.step};
   st.reals["wall_heat"] = {h.wall_heat};
   st.reals["source_heat"] = {h.source_heat};
   st.integers["regime"] = {h.heat_only ? 1 : 0, h.calm_steps};
-  st.text["layout"] = "memory order of the solver (particle order for bit-exact resume)";
+  // Any order resumes bitwise (the cell list orders each cell by id): id order, as on any number of processes.
+  st.text["layout"] = "id order";
   // The build of the pair loop that made this state: a resume with another differs in the last bits.
   st.text["pair_loop_build"] = to_string(solver.settings().terms.build);
   return st;
@@ -118,6 +121,11 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
   check_output_paths(o);
   SphSetup setup = setup_from(o);
+  // Under mpirun, every process runs this function on every particle it reads; the solver keeps
+  // each one's slab. Process 0 writes the output and reports progress.
+  const parallel::Communicator comm = parallel::Communicator::world();
+  const bool writes = comm.rank() == 0;
+  setup.settings.comm = comm;
   const std::size_t n = setup.particles.size();
   const int dimension = setup.settings.terms.dim;
 
@@ -190,8 +198,8 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
         for (std::size_t c = 0; c < old.names.size(); ++c) series.columns[c].push_back(old.columns[c][row]);
       }
     }
-    writer = io::CheckpointWriter::append(o.resume, o.output, header);
-  } else {
+    if (writes) writer = io::CheckpointWriter::append(o.resume, o.output, header);
+  } else if (writes) {
     writer = std::make_unique<io::CheckpointWriter>(o.output, header);
   }
   const bool heat = setup.settings.heat.on(), phase = setup.settings.phase.on;
@@ -223,16 +231,19 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   FlowSolver solver = solver_of();
   const std::string species = setup.species;
   auto write_snapshot = [&](double dt, bool scheduled) {
-    if (const auto old = schedule.take_superseded(solver.step())) writer->remove("/data/" + std::to_string(*old));
+    const auto old = schedule.take_superseded(solver.step());
     schedule.record(solver.step(), solver.time(), scheduled);
+    const ParticleArrays all = solver.gathered_particles();  // on process 0
+    if (!writes) return;
+    if (old) writer->remove("/data/" + std::to_string(*old));
     io::Snapshot snap;
     snap.step = solver.step();
     snap.time = solver.time();
     snap.dt = dt;
-    snap.particles.emplace(species, snapshot_particles(solver.particles(), solver.settings().terms.h,
-                                                       solver.settings().eos, &solver.settings().phase));
+    snap.particles.emplace(species, snapshot_particles(all, solver.settings().terms.h, solver.settings().eos,
+                                                       &solver.settings().phase));
     writer->write_snapshot(snap);
-    io::SolverState state = flow_solver_state(solver);
+    io::SolverState state = flow_solver_state(solver, all);
     schedule.save(state);
     writer->write_state("sph", state);
     writer->write_series("run", series);
@@ -242,7 +253,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
 
   SphRunSummary sum;
   sum.particles = n;
-  sum.fluid = solver.particles().fluid_count();
+  sum.fluid = std::size_t(comm.sum(std::int64_t(solver.particles().fluid_count())));
   if (o.resume.empty()) {
     if (auto bad = solver.check()) throw InputError(particles_from + "initial state: " + bad->message);
     StepReport r0;
@@ -252,17 +263,31 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   // Keeps the snapshots so far (and the state of the last one, for --resume) under a status
   // saying why the run stopped, and throws the tool's one-line report.
   auto stop = [&](const std::string& reason, const std::string& message, bool interrupted) {
-    writer->write_series("run", series);
-    cli::commit_stopped(*writer, o.output, schedule.last_step(), {reason, solver.step(), message, "", interrupted});
+    // Every process stops here together; process 0 keeps the output and reports, and the others
+    // wait until it has (a process that ended first would make mpirun kill the rest).
+    if (writes) {
+      try {
+        writer->write_series("run", series);
+        cli::commit_stopped(*writer, o.output, schedule.last_step(), {reason, solver.step(), message, "", interrupted});
+      } catch (...) {
+        comm.barrier();
+        throw;
+      }
+    }
+    comm.barrier();
+    if (interrupted) throw Interrupted(message);
+    throw RunError(message);
   };
   const auto t0 = std::chrono::steady_clock::now();
   StepReport report;
   // From here a signal lets the loop stop between steps, or the final commit finish.
   const CooperativeInterrupt stop_between_steps;
   while (solver.time() < o.end_time && !cli::max_steps_reached(o.max_steps, solver.step())) {
-    if (const auto reason = cli::interruption())
-      stop(*reason, *reason + " at step " + std::to_string(solver.step()) + ", t = " + format_g(solver.time()) + " s",
-           true);
+    // A signal reaches the processes at different steps: they stop at the first step any has seen it.
+    if (const auto reason = cli::interruption(); comm.any(reason.has_value())) {
+      const std::string why = reason.value_or("interrupted");
+      stop(why, why + " at step " + std::to_string(solver.step()) + ", t = " + format_g(solver.time()) + " s", true);
+    }
     const double next_snapshot = o.snapshot_interval > 0.0 ? schedule.next_time() : o.end_time;
     if (const auto bad = solver.advance(report, std::min(o.end_time, next_snapshot)))
       stop(bad->criterion, bad->message, false);
@@ -272,7 +297,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     ++sum.binding_counts[int(report.binding)];
     if (solver.step() % o.series_every == 0) add_row(report, report.pairs);
     if (schedule.due(solver.step(), solver.time())) write_snapshot(report.dt, true);
-    if (ctx.progress && ctx.progress->due())
+    if (writes && ctx.progress && ctx.progress->due())
       ctx.progress->report("step " + std::to_string(solver.step()) + ", t = " + format_g(solver.time()) +
                            " s, dt = " + format_g(report.dt) + " s (" + to_string(report.binding) + ")");
   }
@@ -280,6 +305,14 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   if (schedule.last_step() != solver.step()) write_snapshot(report.dt, false);  // the end, off the schedule
   sum.final_step = solver.step();
   sum.final_time = solver.time();
+  // What the decomposition moved, per process and step (means over the processes).
+  DecompositionTraffic traffic;
+  if (const SlabDecomposition* d = solver.decomposition()) traffic = d->traffic();
+  const std::vector<std::int64_t> moved =
+      comm.sum({traffic.halo_particles, traffic.halo_exchanges, traffic.bytes_sent, traffic.migrated});
+  const double halo_per_exchange = moved[1] ? double(moved[0]) / double(moved[1]) : 0.0;
+  const double bytes_per_step = sum.steps ? double(moved[2]) / double(comm.size()) / double(sum.steps) : 0.0;
+  if (!writes) return sum;
   writer->commit();
   // Wall-clock figures of this run (not of a resumed run's earlier part) go to their own file:
   // in the checkpoint they would make equal runs give different files.
@@ -287,10 +320,12 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     std::ostringstream csv;
     csv.precision(17);
     csv << "steps,particles,fluid_particles,force_evaluations,pairs,wall_time_s,particle_steps_per_second,"
-           "pairs_per_second,mean_neighbours,threads,pair_loop_build\n"
+           "pairs_per_second,mean_neighbours,threads,pair_loop_build,processes,halo_particles_per_process,"
+           "bytes_sent_per_process_step,migrated_particles\n"
         << sum.steps << ',' << n << ',' << sum.fluid << ',' << sum.force_evaluations << ',' << sum.pairs << ','
         << sum.wall_seconds << ',' << sum.particle_steps_per_second() << ',' << sum.pairs_per_second() << ','
-        << sum.mean_neighbours() << ',' << omp_get_max_threads() << ',' << to_string(settings_build) << '\n';
+        << sum.mean_neighbours() << ',' << omp_get_max_threads() << ',' << to_string(settings_build) << ','
+        << comm.size() << ',' << halo_per_exchange << ',' << bytes_per_step << ',' << moved[3] << '\n';
     write_text_atomically(o.timing, csv.str());
   }
   if (ctx.progress)

@@ -135,9 +135,11 @@ void add_run_columns(io::Series& series, int dimension, bool heat, bool phase);
 std::vector<double> run_row(const FlowSolver& solver, const StepReport& r, std::int64_t pairs,
                             const std::vector<std::array<double, 3>>& probes);
 
-/// The resume state /state/sph of a solver (particles in memory order, its history, the pair
+/// The resume state /state/sph of a solver (particles in id order, its history, the pair
 /// loop's build), and the history back from one (InputError naming `file` if it does not fit).
 io::SolverState flow_solver_state(const FlowSolver& solver);
+/// The same with the particles given (solver.gathered_particles(), gathered once for a snapshot too).
+io::SolverState flow_solver_state(const FlowSolver& solver, const ParticleArrays& all);
 SolverHistory history_from_state(const io::SolverState& state, const std::filesystem::path& file);
 
 }  // namespace solidus::sph

@@ -3,13 +3,16 @@
 //   solidus-sph --input seed.h5 --sound-speed 30 --end-time 0.5 --output sph.h5
 //   solidus-sph --config ... --resume sph.h5 --end-time 1.0 --output sph.h5
 // See docs/sph.md.
+//   mpirun -np 4 solidus-sph ...  (the MPI build, SOLIDUS_MPI; docs/sph.md)
 #include "hybrid/hybrid_stage.hpp"
+#include "parallel/communicator.hpp"
 #include "sph/sph_stage.hpp"
 
 int main(int argc, char** argv) {
   solidus::cli::wait_passively_unless_told(argv);
+  solidus::parallel::Session mpi(argc, argv);
   solidus::sph::SphOptions options;
-  return solidus::cli::run_tool(
+  return mpi.finish(solidus::cli::run_tool(
       argc, argv,
       {"solidus-sph",
        "Weakly compressible SPH (continuity, momentum with Monaghan artificial viscosity, Tait "
@@ -25,5 +28,5 @@ int main(int argc, char** argv) {
           solidus::hybrid::run_hybrid(options, context);
         else
           solidus::sph::run_sph(options, context);
-      });
+      }));
 }

@@ -62,6 +62,7 @@ struct PairTerms {
 
   Sums begin(std::size_t) const { return {}; }
   bool gathers(std::size_t i) const {
+    if (v.halo[i]) return false;  // another process's: its owner gathers it
     return std::apply([i](const auto&... p) { return (... || gathers_for(p, i)); }, pieces);
   }
   bool from_subset(std::size_t i) const {

@@ -1,0 +1,242 @@
+// The SPH particles over MPI processes (sph/domain_decomposition.hpp): migration, halo and
+// rebalancing each lose no particle and count none twice, and the reproducible sums do not depend
+// on the order or the split of their terms. Runs under `mpirun -np 3` in the MPI build (ctest
+// label mpi), and on one process in the serial build, where the checks still hold (trivially for
+// the exchanges).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <random>
+#include <set>
+
+#include "parallel/communicator.hpp"
+#include "sph/domain_decomposition.hpp"
+#include "sph/neighbour_search.hpp"
+
+namespace solidus::sph {
+namespace {
+
+const parallel::Communicator& world() {
+  static const parallel::Communicator c = parallel::Communicator::world();
+  return c;
+}
+
+// A 2D lattice of nx x ny particles of spacing dp in [0, nx dp) x [0, ny dp), ids in row order.
+ParticleArrays lattice(int nx, int ny, double dp) {
+  ParticleArrays p;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) p.push_back((i + 0.5) * dp, (j + 0.5) * dp, 0.0, 1.0, 1000.0, Kind::fluid);
+  return p;
+}
+
+Box box_of(double x1, double y1) {
+  Box b;
+  b.hi = {x1, y1, 0.0};
+  return b;
+}
+
+// Every process's ids, on every process (gathered on 0, then broadcast).
+std::vector<std::uint64_t> all_ids(const SlabDecomposition& d, const ParticleArrays& owned) {
+  const ParticleArrays all = d.gather(owned);
+  std::vector<char> bytes(all.id.size() * sizeof(std::uint64_t));
+  std::memcpy(bytes.data(), all.id.data(), bytes.size());
+  bytes = world().broadcast(bytes, 0);
+  std::vector<std::uint64_t> ids(bytes.size() / sizeof(std::uint64_t));
+  std::memcpy(ids.data(), bytes.data(), bytes.size());
+  return ids;
+}
+
+void expect_each_id_once(const std::vector<std::uint64_t>& ids, std::size_t n) {
+  ASSERT_EQ(ids.size(), n) << "particles lost or counted twice";
+  std::vector<std::uint64_t> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(sorted[k], k) << "id " << k << " missing or doubled";
+}
+
+// A lattice of nx x ny particles (dp 1 cm, h 1.3 cm) distributed over the processes, one cell per support.
+struct Distributed {
+  static constexpr double dp = 0.01, h = 0.013;
+  int nx, ny;
+  ParticleArrays p = lattice(nx, ny, dp);
+  CellGrid grid{box_of(nx * dp, ny * dp), 2 * h, 2};
+  SlabDecomposition d{world(), grid, 1};
+  Distributed(int x, int y) : nx(x), ny(y) { d.distribute(p); }
+};
+
+TEST(SlabDecomposition, DistributeAndMigrateKeepEveryParticleOnceOnTheOwnerOfItsPlane) {
+  Distributed s(60, 20);
+  const int nx = s.nx, ny = s.ny;
+  const double dp = s.dp;
+  ParticleArrays& p = s.p;
+  SlabDecomposition& d = s.d;
+  EXPECT_EQ(d.axis(), 0);  // the longest
+  expect_each_id_once(all_ids(d, p), std::size_t(nx * ny));
+  // Every particle shifted by up to a third of the box along x (as a flow that spreads):
+  // most leave their slab, and each must arrive at exactly one new owner.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> shift(-0.2, 0.2);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    rng.seed(p.id[i]);  // each particle's shift, whatever process holds it
+    p.x[i] = std::clamp(p.x[i] + shift(rng), 0.0, nx * dp - 1e-9);
+  }
+  d.migrate(p);
+  expect_each_id_once(all_ids(d, p), std::size_t(nx * ny));
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(d.owner_of_plane(d.plane_of(p, i)), world().rank());
+  EXPECT_EQ(world().sum(d.traffic().migrated) > 0, world().size() > 1);
+}
+
+TEST(SlabDecomposition, HaloHoldsEveryParticleWithinReachOfTheOwnedOnesAndNoOther) {
+  const double dp = 0.01, h = 0.013;
+  const int nx = 50, ny = 12;
+  ParticleArrays global = lattice(nx, ny, dp);
+  // Jitter (each by its id), so that particles sit anywhere in their cells.
+  for (std::size_t i = 0; i < global.size(); ++i) {
+    std::mt19937_64 rng(global.id[i]);
+    std::uniform_real_distribution<double> u(-0.4 * dp, 0.4 * dp);
+    global.x[i] += u(rng), global.y[i] += u(rng);
+  }
+  for (int reach : {1, 2}) {
+    const CellGrid grid(box_of(nx * dp, ny * dp), 2 * h / reach, 2);
+    SlabDecomposition d(world(), grid, reach);
+    ParticleArrays p = global;
+    d.distribute(p);
+    const std::size_t owned = p.size();
+    const std::size_t halo = d.attach_halo(p);
+    EXPECT_EQ(p.size(), owned + halo);
+    // No id twice on this process, and none of the halo is this process's own.
+    std::set<std::uint64_t> here(p.id.begin(), p.id.end());
+    EXPECT_EQ(here.size(), p.size()) << "a particle twice in owned + halo";
+    // What the owned particles' cells need: every particle (of all) in the cells within reach
+    // of an owned particle's cell, by brute force over the whole set.
+    std::set<std::uint64_t> needed;
+    for (std::size_t i = 0; i < owned; ++i) {
+      const int ci = grid.coord(0, p.x[i]), cj = grid.coord(1, p.y[i]);
+      for (std::size_t k = 0; k < global.size(); ++k)
+        if (std::abs(grid.coord(0, global.x[k]) - ci) <= reach && std::abs(grid.coord(1, global.y[k]) - cj) <= reach)
+          needed.insert(global.id[k]);
+    }
+    for (const std::uint64_t id : needed) EXPECT_TRUE(here.count(id)) << "reach " << reach << ": neighbour id " << id << " missing";
+    // The halo is no wider than the planes within reach of the owned particles' planes.
+    int lo = grid.nx(), hi = -1;
+    for (std::size_t i = 0; i < owned; ++i) lo = std::min(lo, d.plane_of(p, i)), hi = std::max(hi, d.plane_of(p, i));
+    for (std::size_t i = owned; i < p.size(); ++i) {
+      EXPECT_GE(d.plane_of(p, i), lo - reach);
+      EXPECT_LE(d.plane_of(p, i), hi + reach);
+    }
+    // Owned + halo over the processes: each particle owned once.
+    p.resize(owned);
+    expect_each_id_once(all_ids(d, p), global.size());
+  }
+}
+
+TEST(SlabDecomposition, RebalanceSharesTheWorkAndLosesNoParticle) {
+  Distributed s(90, 10);
+  const int nx = s.nx, ny = s.ny;
+  const double dp = s.dp;
+  // Work concentrated at the left: a particle at x does 1 + 100 (1 - x / L)^4 pairs.
+  auto work_of = [&](double x) { return std::int64_t(100.0 * std::pow(1.0 - x / (nx * dp), 4)); };
+  std::vector<std::int64_t> work(s.p.size());
+  for (std::size_t i = 0; i < s.p.size(); ++i) work[i] = work_of(s.p.x[i]);
+  s.d.rebalance(s.p, work);
+  expect_each_id_once(all_ids(s.d, s.p), std::size_t(nx * ny));
+  std::int64_t mine = 0, plane_max = 0;
+  for (std::size_t i = 0; i < s.p.size(); ++i) mine += 1 + work_of(s.p.x[i]);
+  const std::int64_t total = world().sum(mine);
+  // A plane is the unit of the cuts: no process is off its share by more than the heaviest plane.
+  const double cell = (nx * dp) / s.grid.nx();
+  for (int c = 0; c < s.grid.nx(); ++c) {
+    std::int64_t w = 0;
+    for (int i = 0; i < nx; ++i)
+      if (int(((i + 0.5) * dp) / cell) == c) w += ny * (1 + work_of((i + 0.5) * dp));
+    plane_max = std::max(plane_max, w);
+  }
+  EXPECT_LE(std::abs(double(mine) - double(total) / world().size()), double(plane_max))
+      << "process " << world().rank() << " has " << mine << " of " << total;
+}
+
+TEST(ReproducibleSums, SameBitsForAnyOrderAndSplitAndCloseToTheExactSum) {
+  // Terms over twenty decades, of both signs: a plain double sum depends on their order.
+  const std::size_t n = 20000;
+  std::vector<double> terms(n);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> e(-10.0, 10.0), s(-1.0, 1.0);
+  for (auto& t : terms) t = s(rng) * std::pow(10.0, e(rng));
+  auto reproducible = [](const std::vector<double>& t, const parallel::Communicator& comm, std::size_t from,
+                         std::size_t stride) {
+    parallel::ReproducibleSums sums(1);
+    for (std::size_t i = from; i < t.size(); i += stride) sums.bound(0, t[i]);
+    sums.agree_bounds(comm);
+    for (std::size_t i = from; i < t.size(); i += stride) sums.add(0, t[i]);
+    return sums.finish(comm)[0];
+  };
+  const double one = reproducible(terms, parallel::Communicator{}, 0, 1);
+  std::vector<double> shuffled = terms;
+  std::shuffle(shuffled.begin(), shuffled.end(), rng);
+  EXPECT_EQ(reproducible(shuffled, parallel::Communicator{}, 0, 1), one);
+  // Split over the processes, each a strided share.
+  EXPECT_EQ(reproducible(terms, world(), std::size_t(world().rank()), std::size_t(world().size())), one);
+  // Against the exact sum (long double, sorted by magnitude: exact to ~1e-19 of the largest).
+  std::vector<double> by_size = terms;
+  std::sort(by_size.begin(), by_size.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
+  long double exact = 0.0L;
+  for (const double t : by_size) exact += t;
+  EXPECT_NEAR(one, double(exact), 1e-15 * std::abs(double(exact)));
+  double plain_forward = 0.0, plain_backward = 0.0;
+  for (std::size_t i = 0; i < n; ++i) plain_forward += terms[i], plain_backward += terms[n - 1 - i];
+  EXPECT_NE(plain_forward, plain_backward) << "the terms should make a plain sum order-dependent";
+  // Not finite: NaN and infinities as a plain sum gives them, on every process.
+  parallel::ReproducibleSums special(2);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const double t : {1.0, world().rank() == 0 ? inf : 2.0}) pass ? special.add(0, t) : special.bound(0, t);
+    for (const double t : {inf, -inf}) pass ? special.add(1, t) : special.bound(1, t);
+    if (!pass) special.agree_bounds(world());
+  }
+  const std::vector<double> r = special.finish(world());
+  EXPECT_EQ(r[0], inf);
+  EXPECT_TRUE(std::isnan(r[1]));
+}
+
+TEST(CellList, OrdersEachCellById) {
+  ParticleArrays p = lattice(20, 20, 0.01);
+  std::vector<std::uint32_t> reversed(p.size());
+  std::iota(reversed.rbegin(), reversed.rend(), 0u);
+  p.permute(reversed);  // memory order opposite to id order
+  const CellGrid grid(box_of(0.2, 0.2), 0.026, 2);
+  CellList cells;
+  cells.build(p, grid);
+  for (std::size_t c = 0; c + 1 < cells.start.size(); ++c)
+    for (std::uint32_t k = cells.start[c] + 1; k < cells.start[c + 1]; ++k)
+      ASSERT_LT(p.id[cells.order[k - 1]], p.id[cells.order[k]]) << "cell " << c;
+}
+
+}  // namespace
+}  // namespace solidus::sph
+
+int main(int argc, char** argv) {
+  solidus::parallel::Session mpi(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  // Only process 0 reports (Session silences the others' stderr; gtest prints to stdout).
+  if (solidus::parallel::Communicator::world().rank() != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  const int failed = RUN_ALL_TESTS();
+  // Every process's verdict: a failure on any fails the run, and process 0 names the processes.
+  const auto& world = solidus::parallel::Communicator::world();
+  const int failing = ::testing::UnitTest::GetInstance()->failed_test_count();
+  const std::vector<std::int64_t> by_process = world.all_gather({failing});
+  bool any = failed != 0;
+  for (std::size_t q = 0; q < by_process.size(); ++q)
+    if (by_process[q] > 0) {
+      any = true;
+      if (world.rank() == 0) std::printf("process %zu: %lld test(s) failed\n", q, (long long)by_process[q]);
+    }
+  return mpi.finish(any ? 1 : 0);
+}
