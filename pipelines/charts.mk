@@ -16,6 +16,8 @@
 #   make -j2 -f pipelines/charts.mk stability-map  # the SPH flow's stability map (2D hydrostatic tank, CFL x h/dp x dp)
 #   make -j2 -f pipelines/charts.mk solidification-stability  # SPH solidification's map: solid viscosity x CFL x integrator
 #                                                  # (the closed box of freezing alloy, 42 runs)
+#   make -j2 -f pipelines/charts.mk heat-stability  # the heat solvers' map, SPH and FE: mushy range x k_l/k_s
+#                                                  # (two-phase Stefan, 54 runs and 18 references)
 #   make -f pipelines/charts.mk pictures  # the ParaView pictures (pipelines/pictures.mk), part of all where pvbatch is installed
 #   make -j2 -f pipelines/charts.mk SMALL=1 charts-smoke  # all four reduced (a few points, a short tank run), in
 #                                                  # runs/small/figures, not docs/figures (the test Pipeline.ChartsSmoke)
@@ -43,6 +45,7 @@ CONTACT_SWEEP := SPH_DPS="0.001 0.0005" SPH_CS="0.1 0.4" SPH_HS= FEM_SIZES="0.00
 CYLINDER_SWEEP := FEM_SIZES="0.001667 0.000833" FEM_DTS="0.1021 0.02552"
 TANK_SWEEP := STAB_DP=0.02 STAB_HS="1.3 2.0" STAB_DPS="0.02" STAB_CFLS="0.2 3" STAB_SYMPLECTIC_CFLS=0.6 STAB_END=0.3
 SOLID_SWEEP := SOLID_NUS=default SOLID_CFLS=0.2 SOLID_REF_CFL=0.1
+HEAT_SWEEP := HEAT_WIDTHS="1 16" HEAT_RATIOS="1 4" HEAT_RUNS="sph fe0.2" HEAT_SPH_DP=0.5 HEAT_FE_ELEMENT=0.5 HEAT_REF_CELLS=200
 else
 RUNS ?= $(TOP)/runs
 FIG  ?= $(TOP)/docs/figures
@@ -56,10 +59,11 @@ DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
 .PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
         contact-conduction transient-cylinder stability-map charts-smoke stefan heat-only solidification-stability \
-        hybrid-gleeble
+        hybrid-gleeble heat-stability
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
-     contact-conduction transient-cylinder stability-map stefan heat-only solidification-stability hybrid-gleeble
-charts-smoke: contact-conduction transient-cylinder stability-map solidification-stability
+     contact-conduction transient-cylinder stability-map stefan heat-only solidification-stability hybrid-gleeble \
+     heat-stability
+charts-smoke: contact-conduction transient-cylinder stability-map solidification-stability heat-stability
 # The pictures (pipelines/pictures.mk: ParaView renders of the checkpoints) join `all` where
 # pvbatch is installed (pipelines/setup-debian.sh --paraview); `make pictures` says so where not.
 ifneq ($(shell command -v pvbatch),)
@@ -210,3 +214,9 @@ $(FIG)/solidification_stability.png: $(RUNS)/solidification-box/stability/table.
 	$(STUDY).solidification_stability chart $< --figures $(FIG)
 $(RUNS)/solidification-box/stability/table.csv: FORCE
 	$(MAKE) -f $(TOP)/pipelines/solidification-box.mk OUT=$(RUNS)/solidification-box $(SOLID_SWEEP) stability
+
+heat-stability: $(FIG)/heat_stability_map.png
+$(FIG)/heat_stability_map.png: $(RUNS)/heat-stability/table.csv $(STUDY_BASE) $(STUDIES)/heat_stability_map.py
+	$(STUDY).heat_stability_map chart $< --figures $(FIG)
+$(RUNS)/heat-stability/table.csv: FORCE
+	$(MAKE) -f $(TOP)/pipelines/heat-stability.mk OUT=$(RUNS)/heat-stability $(HEAT_SWEEP)

@@ -112,46 +112,67 @@ def timed(command):
     return wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
+def sph_command(tool, dp, h_factor, material, path, snapshot_interval=0.5):
+    """The SPH strip: heat alone, the wall a plate of fixed boundary particles at x < 0, one thread."""
+    wall = math.ceil(2 * h_factor - 1e-9) * dp
+    return [tool, "-q", "--dimension", "2", "--dp", repr(dp), "--h-factor", repr(h_factor),
+            "--fluid-block", f"0 0 {LENGTH} {HEIGHT}", "--boundary-plate", f"{-wall!r} 0 0 {HEIGHT}",
+            "--block-temperature-C", repr(T_INITIAL), "--wall-temperature-C", repr(T_WALL),
+            "--wall-thermal", "fixed", "--material", material, "--flow", "false", "--rho-ref", "7000",
+            "--gravity", "0 0", "--end-time", "10", "--snapshot-interval", repr(snapshot_interval), "--threads", "1",
+            "--output", path]
+
+
+def fe_mesh(bindir, out, element):
+    """The FE slab one element across, made once per element size."""
+    mesh = os.path.join(out, f"fe-mesh-{element * 1e6:.0f}um.h5")
+    if not os.path.exists(mesh):
+        run_tool([os.path.join(bindir, "solidus-mesh", "solidus-mesh"), "-q", "--shape", "box",
+                  "--box-lower", "0,0,0", "--box-upper", f"{LENGTH},{element!r},{element!r}",
+                  "--element-size", repr(element), "--output", mesh], stdout=subprocess.DEVNULL)
+    return mesh
+
+
+def fe_command(bindir, mesh, material, path, dt, snapshot_interval=0.5):
+    """The FE slab: no current, the face x = 0 convective with h = 1e8 W/(m^2 K) to the wall's temperature."""
+    return [os.path.join(bindir, "solidus-heat", "solidus-heat"), "-q", "--input", mesh, "--output", path,
+            "--material", material, "--initial-C", repr(T_INITIAL), "--programme", "off 10",
+            "--radiation-tags", "y_low", "--emissivity", "0", "--contact-tags", "y_high", "--contact-h", "0",
+            "--convection-tags", "x_low", "--convection-h", "1e8", "--convection-ambient-C", repr(T_WALL),
+            "--electrode-high", "x_high", "--electrode-low", "x_low", "--control-point", "0.01,0,0",
+            "--probe", "wall:0,0,0", "--dt", repr(dt), "--snapshot-interval", repr(snapshot_interval)]
+
+
+def sph_row_profile(g, path, dp):
+    """(time, x, T degC) along the strip's middle row of the snapshot group g, and the particle count."""
+    sp = g["particles"]["fluid"]
+    kind = values(sp, "kind", None, path)
+    x, y = values(sp, "position/x", "m", path), values(sp, "position/y", "m", path)
+    t = values(sp, "temperature", "K", path) - KELVIN
+    rows = round(HEIGHT / dp)
+    row = (kind == 0) & (np.abs(y - (rows // 2 + 0.5) * dp) < 0.25 * dp)
+    order = np.argsort(x[row])
+    return (float(g.attrs["time"]), x[row][order], t[row][order]), len(kind)
+
+
 def sph_run(tool, out, dp, h_factor):
     path = os.path.join(out, f"sph-dp{dp * 1e6:.0f}um-h{h_factor}.h5")
-    wall = math.ceil(2 * h_factor - 1e-9) * dp
-    seconds = timed([tool, "-q", "--dimension", "2", "--dp", repr(dp), "--h-factor", repr(h_factor),
-                     "--fluid-block", f"0 0 {LENGTH} {HEIGHT}", "--boundary-plate", f"{-wall!r} 0 0 {HEIGHT}",
-                     "--block-temperature-C", repr(T_INITIAL), "--wall-temperature-C", repr(T_WALL),
-                     "--wall-thermal", "fixed", "--material", MATERIAL, "--flow", "false", "--rho-ref", "7000",
-                     "--gravity", "0 0", "--end-time", "10", "--snapshot-interval", "0.5", "--threads", "1",
-                     "--output", path])
+    seconds = timed(sph_command(tool, dp, h_factor, MATERIAL, path))
     profiles, count, steps = [], 0, 0
     with open_checkpoint(path, "sph") as f:
         for key in sorted(f["data"].keys(), key=int)[1:]:
-            g = f["data"][key]
-            sp = g["particles"]["fluid"]
-            kind = values(sp, "kind", None, path)
-            x, y = values(sp, "position/x", "m", path), values(sp, "position/y", "m", path)
-            t = values(sp, "temperature", "K", path) - KELVIN
-            rows = round(HEIGHT / dp)
-            row = (kind == 0) & (np.abs(y - (rows // 2 + 0.5) * dp) < 0.25 * dp)
-            order = np.argsort(x[row])
-            profiles.append((float(g.attrs["time"]), x[row][order], t[row][order]))
-            count, steps = len(kind), int(key)
+            profile, count = sph_row_profile(f["data"][key], path, dp)
+            profiles.append(profile)
+            steps = int(key)
     return {"method": "SPH", "resolution_mm": dp * 1e3, "setting": f"h = {h_factor} dp", "dt_s": float("nan"),
             "count": count, "steps": steps, "wall_time_s": seconds[0], "cpu_time_s": seconds[1],
             "default": int(dp == SPH_DEFAULT_DP and h_factor == 1.3)}, profiles
 
 
 def fe_run(bindir, out, element, dt):
-    mesh = os.path.join(out, f"fe-mesh-{element * 1e6:.0f}um.h5")
-    if not os.path.exists(mesh):
-        run_tool([os.path.join(bindir, "solidus-mesh", "solidus-mesh"), "-q", "--shape", "box",
-                  "--box-lower", "0,0,0", "--box-upper", f"{LENGTH},{element!r},{element!r}",
-                  "--element-size", repr(element), "--output", mesh], stdout=subprocess.DEVNULL)
+    mesh = fe_mesh(bindir, out, element)
     path = os.path.join(out, f"fe-{element * 1e6:.0f}um-dt{dt}.h5")
-    seconds = timed([os.path.join(bindir, "solidus-heat", "solidus-heat"), "-q", "--input", mesh, "--output", path,
-                     "--material", MATERIAL, "--initial-C", repr(T_INITIAL), "--programme", "off 10",
-                     "--radiation-tags", "y_low", "--emissivity", "0", "--contact-tags", "y_high", "--contact-h", "0",
-                     "--convection-tags", "x_low", "--convection-h", "1e8", "--convection-ambient-C", repr(T_WALL),
-                     "--electrode-high", "x_high", "--electrode-low", "x_low", "--control-point", "0.01,0,0",
-                     "--probe", "wall:0,0,0", "--dt", repr(dt), "--snapshot-interval", "0.5"])
+    seconds = timed(fe_command(bindir, mesh, MATERIAL, path, dt))
     profiles = []
     with open_checkpoint(path, "heat") as f:
         nodes = values(f["mesh"], "nodes", "m", path)
