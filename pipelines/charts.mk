@@ -142,10 +142,12 @@ $(FIG)/stefan-accuracy.png: $(addprefix $(STUDIES)/,__init__.py stefan_accuracy.
 hybrid-gleeble: $(FIG)/hybrid_gleeble_c45.png
 GLEEBLE_VARIANTS := $(RUNS)/gleeble-c45-variants
 $(FIG)/hybrid_gleeble_c45.png: $(RUNS)/gleeble-c45/sph.h5 $(GLEEBLE_VARIANTS)/seed-model/sph.h5 \
-                               $(GLEEBLE_VARIANTS)/heat-alone.h5 $(GLEEBLE_VARIANTS)/sound-speed-10.h5 \
+                               $(GLEEBLE_VARIANTS)/heat-alone.h5 $(GLEEBLE_VARIANTS)/coarse/report.txt \
+                               $(GLEEBLE_VARIANTS)/sound-speed-10.h5 \
                                $(STUDY_BASE) $(STUDIES)/gleeble_hybrid_chart.py $(STUDIES)/gleeble_hybrid_report.py
 	$(STUDY).gleeble_hybrid_chart --out $@ "tabulated H(T)=$(RUNS)/gleeble-c45/sph.h5" \
 	  "seed H(T)=$(GLEEBLE_VARIANTS)/seed-model/sph.h5" "heat alone, tabulated=$(GLEEBLE_VARIANTS)/heat-alone.h5" \
+	  "particles dp 1 mm, tabulated=$(GLEEBLE_VARIANTS)/coarse/sph.h5" \
 	  "c0 10 m/s, tabulated=$(GLEEBLE_VARIANTS)/sound-speed-10.h5"
 $(RUNS)/gleeble-c45/sph.h5: FORCE
 	$(MAKE) -f $(TOP)/pipelines/gleeble-c45.mk OUT=$(RUNS)/gleeble-c45 sph
@@ -160,6 +162,18 @@ $(GLEEBLE_VARIANTS)/seed-model/sph.h5: FORCE
 	  rm -f $(GLEEBLE_VARIANTS)/seed-model-case/$$f.ini.new; \
 	done
 	$(MAKE) -f $(TOP)/pipelines/gleeble-c45.mk OUT=$(GLEEBLE_VARIANTS)/seed-model CASE=$(GLEEBLE_VARIANTS)/seed-model-case sph
+# A coarser particle region (model reduction): the seed's dp 1 mm for 0.5 mm, the chain through
+# the pores and the report (every other parameter the case's).
+$(GLEEBLE_VARIANTS)/coarse/report.txt: FORCE
+	mkdir -p $(GLEEBLE_VARIANTS)/coarse-case
+	for f in mesh heat seed sph pores; do \
+	  if [ $$f = seed ]; then sed 's/^dp *=.*/dp = 1e-3/' $(TOP)/cases/gleeble-c45/$$f.ini; else cat $(TOP)/cases/gleeble-c45/$$f.ini; fi \
+	    > $(GLEEBLE_VARIANTS)/coarse-case/$$f.ini.new; \
+	  cmp -s $(GLEEBLE_VARIANTS)/coarse-case/$$f.ini.new $(GLEEBLE_VARIANTS)/coarse-case/$$f.ini || \
+	    mv $(GLEEBLE_VARIANTS)/coarse-case/$$f.ini.new $(GLEEBLE_VARIANTS)/coarse-case/$$f.ini; \
+	  rm -f $(GLEEBLE_VARIANTS)/coarse-case/$$f.ini.new; \
+	done
+	$(MAKE) -f $(TOP)/pipelines/gleeble-c45.mk OUT=$(GLEEBLE_VARIANTS)/coarse CASE=$(GLEEBLE_VARIANTS)/coarse-case report
 $(GLEEBLE_VARIANTS)/heat-alone.h5: $(RUNS)/gleeble-c45/sph.h5 $(TOP)/cases/gleeble-c45/sph.ini
 	mkdir -p $(@D)
 	$(BIN)/solidus-sph/solidus-sph -q --config $(TOP)/cases/gleeble-c45/sph.ini --material $(TOP)/cases/materials/c45.csv \
