@@ -48,67 +48,91 @@ std::vector<std::uint32_t> id_order(const ParticleArrays& p) {
   return order;
 }
 
-SlabDecomposition::SlabDecomposition(parallel::Communicator comm, const CellGrid& grid, int reach)
+BoxDecomposition::BoxDecomposition(parallel::Communicator comm, const CellGrid& grid, int reach)
     : comm_(comm), grid_(grid), reach_(reach) {
-  const int n[3] = {grid.nx(), grid.ny(), grid.dim() == 3 ? grid.nz() : 1};
-  axis_ = int(std::max_element(n, n + 3) - n);
-  planes_ = n[axis_];
-  cuts_.assign(std::size_t(comm_.size()) + 1, planes_);
-  cuts_[0] = 0;
+  boxes_.assign(std::size_t(comm_.size()), CellBox{});
+  boxes_[0].hi = {grid.nx(), grid.ny(), grid.dim() == 3 ? grid.nz() : 1};
 }
 
-int SlabDecomposition::plane_of(const ParticleArrays& p, std::size_t i) const {
-  return grid_.coord(axis_, axis_ == 0 ? p.x[i] : axis_ == 1 ? p.y[i] : p.z[i]);
+std::array<int, 3> BoxDecomposition::cell_of(const ParticleArrays& p, std::size_t i) const {
+  return {grid_.coord(0, p.x[i]), grid_.coord(1, p.y[i]), grid_.dim() == 3 ? grid_.coord(2, p.z[i]) : 0};
 }
 
-int SlabDecomposition::owner_of_plane(int plane) const {
-  // The last process whose first plane is at or below `plane` (processes with no planes are skipped).
-  return int(std::upper_bound(cuts_.begin() + 1, cuts_.end() - 1, plane) - (cuts_.begin() + 1));
+int BoxDecomposition::owner_of(const std::array<int, 3>& cell) const {
+  for (int q = 0; q < comm_.size(); ++q)
+    if (boxes_[std::size_t(q)].contains(cell)) return q;
+  return comm_.size() - 1;  // not reached: the boxes tile the grid, and coord() clamps to it
 }
 
-void SlabDecomposition::cut_for(const std::vector<std::int64_t>& work_by_plane) {
-  const std::vector<std::int64_t> total = comm_.sum(work_by_plane);
-  const std::int64_t sum = std::accumulate(total.begin(), total.end(), std::int64_t(0));
-  const int size = comm_.size();
-  cuts_.assign(std::size_t(size) + 1, planes_);
-  cuts_[0] = 0;
-  std::int64_t prefix = 0;
-  int q = 1;
-  for (int plane = 0; plane < planes_ && q < size; ++plane) {
-    prefix += total[std::size_t(plane)];
-    // Process q starts after the plane where the prefix reaches q / size of the work.
-    while (q < size && prefix * size >= sum * q) cuts_[std::size_t(q++)] = plane + 1;
+void BoxDecomposition::bisect(const ParticleArrays& p, const std::vector<std::int64_t>& w, const CellBox& box,
+                              int first, int last) {
+  if (last - first == 1) {
+    boxes_[std::size_t(first)] = box;
+    return;
   }
+  int axis = 0;
+  for (int a = 1; a < (grid_.dim() == 3 ? 3 : 2); ++a)
+    if (box.hi[a] - box.lo[a] > box.hi[axis] - box.lo[axis]) axis = a;
+  // The work of the box's particles per plane across that axis, over every process.
+  const int planes = std::max(0, box.hi[axis] - box.lo[axis]);
+  std::vector<std::int64_t> work(std::size_t(planes), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::array<int, 3> c = cell_of(p, i);
+    if (box.contains(c)) work[std::size_t(c[axis] - box.lo[axis])] += w.empty() ? 1 : w[i];
+  }
+  work = comm_.sum(work);
+  const int middle = (first + last) / 2;
+  std::int64_t total = 0;
+  for (const std::int64_t v : work) total += v;
+  // The cut after the plane where the prefix reaches the lower part's share of the work.
+  int cut = box.lo[axis] + planes;
+  std::int64_t prefix = 0;
+  for (int k = 0; k < planes; ++k) {
+    prefix += work[std::size_t(k)];
+    if (prefix * (last - first) >= total * (middle - first)) {
+      cut = box.lo[axis] + k + 1;
+      break;
+    }
+  }
+  CellBox lower = box, upper = box;
+  lower.hi[axis] = cut;
+  upper.lo[axis] = cut;
+  bisect(p, w, lower, first, middle);
+  bisect(p, w, upper, middle, last);
 }
 
-void SlabDecomposition::distribute(ParticleArrays& all) {
-  std::vector<std::int64_t> count(std::size_t(planes_), 0);
-  // Every process holds every particle: each counts only its share of them, so the sum is the whole once.
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (i % std::size_t(comm_.size()) == std::size_t(comm_.rank())) ++count[std::size_t(plane_of(all, i))];
-  cut_for(count);
+void BoxDecomposition::cut_for(const ParticleArrays& p, const std::vector<std::int64_t>& w) {
+  CellBox all;
+  all.hi = {grid_.nx(), grid_.ny(), grid_.dim() == 3 ? grid_.nz() : 1};
+  bisect(p, w, all, 0, comm_.size());
+}
+
+void BoxDecomposition::distribute(ParticleArrays& all) {
+  // Every process holds every particle: each weighs only its share of them (the others 0), so
+  // the sums over processes count each particle once.
+  std::vector<std::int64_t> share(all.size(), 0);
+  for (std::size_t i = std::size_t(comm_.rank()); i < all.size(); i += std::size_t(comm_.size())) share[i] = 1;
+  cut_for(all, share);
   std::vector<std::uint32_t> mine;
   for (std::size_t i = 0; i < all.size(); ++i)
-    if (owner_of_plane(plane_of(all, i)) == comm_.rank()) mine.push_back(std::uint32_t(i));
+    if (owner_of(cell_of(all, i)) == comm_.rank()) mine.push_back(std::uint32_t(i));
   all.permute(mine);
-  ParticleArrays::for_each_field(all, [&](const FieldInfo&, auto& a) { a.resize(mine.size()); });
 }
 
-void SlabDecomposition::rebalance(ParticleArrays& owned, const std::vector<std::int64_t>& work) {
-  std::vector<std::int64_t> by_plane(std::size_t(planes_), 0);
-  for (std::size_t i = 0; i < owned.size(); ++i)
-    by_plane[std::size_t(plane_of(owned, i))] += 1 + (i < work.size() ? work[i] : 0);
-  cut_for(by_plane);
+void BoxDecomposition::rebalance(ParticleArrays& owned, const std::vector<std::int64_t>& work) {
+  std::vector<std::int64_t> w(owned.size());
+  for (std::size_t i = 0; i < owned.size(); ++i) w[i] = 1 + (i < work.size() ? work[i] : 0);
+  cut_for(owned, w);
   migrate(owned);
 }
 
-void SlabDecomposition::migrate(ParticleArrays& owned) {
+void BoxDecomposition::migrate(ParticleArrays& owned) {
   const int size = comm_.size(), me = comm_.rank();
   std::vector<std::vector<std::uint32_t>> leaving(static_cast<std::size_t>(size));
   std::vector<std::uint32_t> staying;
   staying.reserve(owned.size());
   for (std::size_t i = 0; i < owned.size(); ++i) {
-    const int q = owner_of_plane(plane_of(owned, i));
+    const int q = owner_of(cell_of(owned, i));
     (q == me ? staying : leaving[std::size_t(q)]).push_back(std::uint32_t(i));
   }
   std::vector<std::vector<char>> send(static_cast<std::size_t>(size));
@@ -120,29 +144,36 @@ void SlabDecomposition::migrate(ParticleArrays& owned) {
   }
   const auto received = comm_.exchange(send);
   owned.permute(staying);
-  ParticleArrays::for_each_field(owned, [&](const FieldInfo&, auto& a) { a.resize(staying.size()); });
   for (int q = 0; q < size; ++q)
     if (q != me) unpack_particles(owned, received[std::size_t(q)]);
 }
 
-std::size_t SlabDecomposition::attach_halo(ParticleArrays& p) {
+std::size_t BoxDecomposition::attach_halo(ParticleArrays& p) {
   const int size = comm_.size(), me = comm_.rank();
-  std::int64_t lo = std::numeric_limits<std::int32_t>::max(), hi = std::numeric_limits<std::int32_t>::min();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const std::int64_t plane = plane_of(p, i);
-    lo = std::min(lo, plane), hi = std::max(hi, plane);
+  // The bounding box of the cells this process's particles occupy, [lo, hi] (empty: lo > hi).
+  std::vector<std::int64_t> bounds(6);
+  for (int a = 0; a < 3; ++a) bounds[std::size_t(a)] = std::numeric_limits<std::int32_t>::max(),
+                              bounds[std::size_t(3 + a)] = std::numeric_limits<std::int32_t>::min();
+  const std::size_t owned = p.size();
+  std::vector<std::array<int, 3>> cells(owned);
+  for (std::size_t i = 0; i < owned; ++i) {
+    cells[i] = cell_of(p, i);
+    for (int a = 0; a < 3; ++a) {
+      bounds[std::size_t(a)] = std::min<std::int64_t>(bounds[std::size_t(a)], cells[i][std::size_t(a)]);
+      bounds[std::size_t(3 + a)] = std::max<std::int64_t>(bounds[std::size_t(3 + a)], cells[i][std::size_t(a)]);
+    }
   }
-  const std::vector<std::int64_t> ranges = comm_.all_gather({lo, hi});
+  const std::vector<std::int64_t> all = comm_.all_gather(bounds);
   std::vector<std::vector<char>> send(static_cast<std::size_t>(size));
   std::vector<std::uint32_t> which;
-  const std::size_t owned = p.size();
   for (int q = 0; q < size; ++q) {
-    const std::int64_t qlo = ranges[2 * std::size_t(q)], qhi = ranges[2 * std::size_t(q) + 1];
-    if (q == me || qlo > qhi) continue;
+    const std::int64_t* b = &all[6 * std::size_t(q)];
+    if (q == me || b[0] > b[3]) continue;
     which.clear();
     for (std::size_t i = 0; i < owned; ++i) {
-      const std::int64_t plane = plane_of(p, i);
-      if (plane >= qlo - reach_ && plane <= qhi + reach_) which.push_back(std::uint32_t(i));
+      bool near = true;
+      for (int a = 0; a < 3 && near; ++a) near = cells[i][std::size_t(a)] >= b[a] - reach_ && cells[i][std::size_t(a)] <= b[3 + a] + reach_;
+      if (near) which.push_back(std::uint32_t(i));
     }
     pack_particles(p, which, send[std::size_t(q)]);
     traffic_.bytes_sent += std::int64_t(send[std::size_t(q)].size());
@@ -155,7 +186,7 @@ std::size_t SlabDecomposition::attach_halo(ParticleArrays& p) {
   return p.size() - owned;
 }
 
-ParticleArrays SlabDecomposition::gather(const ParticleArrays& owned) const {
+ParticleArrays BoxDecomposition::gather(const ParticleArrays& owned) const {
   std::vector<std::uint32_t> all(owned.size());
   std::iota(all.begin(), all.end(), 0u);
   std::vector<char> mine;

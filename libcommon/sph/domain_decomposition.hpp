@@ -1,20 +1,24 @@
 #pragma once
-/// @brief The SPH particles over the processes of an MPI run: slabs of cell planes along one
-/// axis of the cell grid (the domain box's longest), each process owning the particles of its
-/// planes, with a halo of every particle within `reach` planes (the kernel support) of the planes
-/// its own particles occupy.
+/// @brief The SPH particles over the processes of an MPI run: boxes of whole cells of the cell
+/// grid, made by recursive coordinate bisection (the box of the processes [a, b) is cut across
+/// its longest axis where the work of [a, m) and [m, b) is in proportion, m = (a + b) / 2, and
+/// each part cut again; two processes are two slabs), each process owning the particles of its
+/// box, with a halo of every particle within `reach` cells of the cells its own particles occupy.
 ///
-/// Why slabs of whole cells, and why the halo is recomputed at every force evaluation: a process
+/// Why boxes of whole cells, and why the halo is recomputed at every force evaluation: a process
 /// then holds, for each cell its own particles gather from, exactly the particles that cell holds
 /// in a run on one process. The cell list orders each cell's particles by id (neighbour_search.hpp)
 /// and the pair loop sums a particle's rows of cells in cell order, so each particle's rates are
 /// the same sums, in the same order, on any number of processes: the particles are bitwise those
-/// of the serial run. Between migrations a particle may stray out of its owner's planes; the halo
-/// follows the planes the particles occupy, not the cuts, so it never misses a neighbour.
+/// of the serial run. Between migrations a particle may stray out of its owner's box; the halo
+/// follows the box its particles occupy (their cells' bounding box), not the cuts, so it never
+/// misses a neighbour. Boxes, not slabs, so that the halo shrinks as processes are added
+/// (docs/performance.md#several-processes-mpi).
 ///
-/// Migration (particles to the owner of their plane) and rebalancing (cuts moved so that each
-/// process has an equal share of the work: pairs gathered plus one per particle) happen at the
-/// solver's reorders, between steps. Every call is collective.
+/// Migration (particles to the owner of their cell) and rebalancing (new cuts for equal shares
+/// of the work: pairs gathered plus one per particle) happen at the solver's reorders, between
+/// steps. Every call is collective.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,30 +37,36 @@ struct DecompositionTraffic {
   std::int64_t halo_exchanges = 0;
 };
 
-class SlabDecomposition {
+/// A box of grid cells, [lo, hi) along each axis.
+struct CellBox {
+  std::array<int, 3> lo{0, 0, 0}, hi{1, 1, 1};
+  bool contains(const std::array<int, 3>& c) const {
+    return c[0] >= lo[0] && c[0] < hi[0] && c[1] >= lo[1] && c[1] < hi[1] && c[2] >= lo[2] && c[2] < hi[2];
+  }
+};
+
+class BoxDecomposition {
  public:
-  SlabDecomposition() = default;
-  /// Slabs of the planes of `grid` along its longest axis; `reach`: cells either side that a
-  /// particle's neighbours occupy (cells per support).
-  SlabDecomposition(parallel::Communicator comm, const CellGrid& grid, int reach);
+  BoxDecomposition() = default;
+  /// Boxes of the cells of `grid`; `reach`: cells either side that a particle's neighbours
+  /// occupy (cells per support).
+  BoxDecomposition(parallel::Communicator comm, const CellGrid& grid, int reach);
 
   const parallel::Communicator& comm() const { return comm_; }
-  int axis() const { return axis_; }
-  int planes() const { return planes_; }
-  /// Process q owns the planes [cuts()[q], cuts()[q + 1]).
-  const std::vector<int>& cuts() const { return cuts_; }
-  int plane_of(const ParticleArrays& p, std::size_t i) const;
-  int owner_of_plane(int plane) const;
+  /// Process q's box (empty where a box could not be cut further).
+  const CellBox& box(int q) const { return boxes_[std::size_t(q)]; }
+  std::array<int, 3> cell_of(const ParticleArrays& p, std::size_t i) const;
+  int owner_of(const std::array<int, 3>& cell) const;
 
   /// From every particle (the same on each process: the whole input or resume state) to this
-  /// process's: cuts that balance the particle count, and the particles of this process's planes.
+  /// process's: boxes that balance the particle count, and the particles of this process's box.
   void distribute(ParticleArrays& all);
-  /// New cuts for `work` (one entry per particle of `owned`), then migrate().
+  /// New boxes for `work` (one entry per particle of `owned`), then migrate().
   void rebalance(ParticleArrays& owned, const std::vector<std::int64_t>& work);
-  /// Each particle to the process owning its plane; the rest keep their order.
+  /// Each particle to the process owning its cell; the rest keep their order.
   void migrate(ParticleArrays& owned);
   /// Appends to `p` (this process's particles) the other processes' particles within reach of
-  /// the planes p's particles occupy. Returns how many it appended.
+  /// the cells p's particles occupy. Returns how many it appended.
   std::size_t attach_halo(ParticleArrays& p);
   /// Every process's particles on process 0, in id order (empty elsewhere).
   ParticleArrays gather(const ParticleArrays& owned) const;
@@ -64,11 +74,14 @@ class SlabDecomposition {
   const DecompositionTraffic& traffic() const { return traffic_; }
 
  private:
-  void cut_for(const std::vector<std::int64_t>& work_by_plane);
+  // Cuts the box of processes [first, last) for the work of `p`'s particles (weights `w`, one
+  // each where empty), recursively; every process computes the same boxes.
+  void bisect(const ParticleArrays& p, const std::vector<std::int64_t>& w, const CellBox& box, int first, int last);
+  void cut_for(const ParticleArrays& p, const std::vector<std::int64_t>& w);
   parallel::Communicator comm_;
   CellGrid grid_;
-  int axis_ = 0, planes_ = 1, reach_ = 1;
-  std::vector<int> cuts_;
+  int reach_ = 1;
+  std::vector<CellBox> boxes_;
   DecompositionTraffic traffic_;
 };
 

@@ -40,9 +40,9 @@ FlowSolver::FlowSolver(SolverSettings settings, ParticleArrays particles, Solver
     throw InputError("particles: more than 2^32 - 1 particles");
   total_ = p_.size();
   if (!s_.comm.alone()) {
-    // Every process was given every particle: each keeps its slab's.
-    slabs_.emplace(s_.comm, grid_, s_.terms.cells_per_support);
-    slabs_->distribute(p_);
+    // Every process was given every particle: each keeps its box's.
+    boxes_.emplace(s_.comm, grid_, s_.terms.cells_per_support);
+    boxes_->distribute(p_);
   }
   owned_ = p_.size();
   const std::size_t n = p_.size();
@@ -164,7 +164,7 @@ std::uint64_t largest_id(const ParticleArrays& p) {
 
 void FlowSolver::set_wall_temperatures(const std::vector<double>& by_id) {
   if (!s_.heat.on()) throw std::logic_error("FlowSolver::set_wall_temperatures: heat is off");
-  if (slabs_) throw std::logic_error("FlowSolver::set_wall_temperatures: a coupled solver runs on one process");
+  if (boxes_) throw std::logic_error("FlowSolver::set_wall_temperatures: a coupled solver runs on one process");
   for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
     if (p_.kind[i] == Kind::fluid || p_.id[i] >= by_id.size() || std::isnan(by_id[p_.id[i]])) continue;
     p_.temperature[i] = by_id[p_.id[i]];
@@ -174,7 +174,7 @@ void FlowSolver::set_wall_temperatures(const std::vector<double>& by_id) {
 
 void FlowSolver::set_heat_source(std::vector<double> by_id) {
   if (!s_.heat.on()) throw std::logic_error("FlowSolver::set_heat_source: heat is off");
-  if (slabs_) throw std::logic_error("FlowSolver::set_heat_source: a coupled solver runs on one process");
+  if (boxes_) throw std::logic_error("FlowSolver::set_heat_source: a coupled solver runs on one process");
   if (by_id.size() <= largest_id(p_)) by_id.resize(largest_id(p_) + 1, 0.0);
   source_by_id_ = std::move(by_id);
 }
@@ -243,7 +243,7 @@ std::optional<BlowUp> FlowSolver::check() const {
 }
 
 std::optional<BlowUp> FlowSolver::agree(std::optional<BlowUp> local) const {
-  if (!slabs_) return local;
+  if (!boxes_) return local;
   const std::vector<std::int64_t> found = s_.comm.all_gather({local ? 1 : 0});
   const auto first = std::find(found.begin(), found.end(), 1);
   if (first == found.end()) return std::nullopt;
@@ -259,7 +259,7 @@ std::optional<BlowUp> FlowSolver::agree(std::optional<BlowUp> local) const {
 }
 
 ParticleArrays FlowSolver::gathered_particles() const {
-  if (slabs_) return slabs_->gather(p_);
+  if (boxes_) return boxes_->gather(p_);
   ParticleArrays all = p_;
   all.permute(id_order(all));
   return all;
@@ -280,14 +280,14 @@ void FlowSolver::size_scratch() {
 }
 
 void FlowSolver::attach_halo() {
-  if (!slabs_) return;
+  if (!boxes_) return;
   p_.resize(owned_);  // the previous evaluation's halo
-  slabs_->attach_halo(p_);
+  boxes_->attach_halo(p_);
   size_scratch();
 }
 
 void FlowSolver::drop_halo() {
-  if (slabs_) p_.resize(owned_);
+  if (boxes_) p_.resize(owned_);
 }
 
 void FlowSolver::mark_gathering_particles() {
@@ -364,12 +364,12 @@ std::int64_t FlowSolver::evaluate_rates() {
   if (heat) fill_heat_view();
   if (!flowing()) {
     std::int64_t pairs = compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
-    if (slabs_) pairs = 0;  // this process's particles' only, below
+    if (boxes_) pairs = 0;  // this process's particles' only, below
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t m = cells_.order[k];
       dh_[m] = double(heat_rates_.dh_dt[k]);
-      if (slabs_ && m < owned_) pairs += heat_rates_.neighbours[k];
+      if (boxes_ && m < owned_) pairs += heat_rates_.neighbours[k];
     }
     add_heat_sources();
     return pairs;
@@ -394,7 +394,7 @@ std::int64_t FlowSolver::evaluate_rates() {
     // The halo's rates are of partial neighbourhoods: their owners compute them.
     if (m < owned_) {
       pairs += rates_.neighbours[k];
-      if (slabs_) work_[m] = rates_.neighbours[k];
+      if (boxes_) work_[m] = rates_.neighbours[k];
     }
   }
   if (heat) add_heat_sources();
@@ -471,8 +471,8 @@ void FlowSolver::add_heat_sources() {
 
 std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool land) {
   if (s_.reorder_every > 0 && h_.step % s_.reorder_every == 0) {
-    if (slabs_) {  // the cuts follow the work, and the particles their slabs
-      slabs_->rebalance(p_, work_);
+    if (boxes_) {  // the boxes follow the work, and the particles their boxes
+      boxes_->rebalance(p_, work_);
       owned_ = p_.size();
       work_.assign(owned_, 0);
     }
@@ -490,7 +490,7 @@ std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool
   if (!(choice.dt >= s_.guard.dt_floor && std::isfinite(choice.dt))) {
     // The time step is every process's: the one holding the binding particle names it.
     std::optional<BlowUp> bad;
-    if (!slabs_ || binding_here_)
+    if (!boxes_ || binding_here_)
       bad = check_dt(choice.dt, s_.guard, p_, binding_particle, h_.step, h_.time, to_string(choice.binding));
     bad = agree(bad);
     drop_halo();
@@ -507,7 +507,7 @@ std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool
   if (lands) h_.time = until;  // exactly, not to the rounding of time + (until - time)
   report.heat_only = h_.heat_only;
   drop_halo();
-  if (slabs_) report.pairs = s_.comm.sum(report.pairs);
+  if (boxes_) report.pairs = s_.comm.sum(report.pairs);
   if (s_.rest.on()) update_regime();
   return agree(check_state(p_, s_.guard, h_.step, h_.time));
 }

@@ -110,7 +110,7 @@ struct SolverSettings {
   bool flow = true;
   RestSettings rest;
   // The processes that share the particles (domain_decomposition.hpp); one by default. With more,
-  // each holds the particles of its slab, and every member below that reads the whole state
+  // each holds the particles of its box, and every member below that reads the whole state
   // (summaries, probes, gathered_particles, check) is collective.
   parallel::Communicator comm;
 };
@@ -168,7 +168,7 @@ class FlowSolver {
   ParticleArrays gathered_particles() const;
   std::size_t particle_count() const { return total_; }  // over every process
   /// The decomposition over processes (null on one).
-  const SlabDecomposition* decomposition() const { return slabs_ ? &*slabs_ : nullptr; }
+  const BoxDecomposition* decomposition() const { return boxes_ ? &*boxes_ : nullptr; }
   std::int64_t step() const { return h_.step; }
   double time() const { return h_.time; }
   const SolverHistory& history() const { return h_; }
@@ -255,7 +255,7 @@ class FlowSolver {
   std::vector<double> ax_, ay_, az_, drho_, visc_max_, dh_;
   std::vector<double> x0_, y0_, z0_, vx0_, vy0_, vz0_, rho0_, h0_;  // symplectic: state at n
   std::vector<double> wall_heat_by_id_, source_by_id_;  // the coupled solver's (by particle id)
-  std::optional<SlabDecomposition> slabs_;  // several processes
+  std::optional<BoxDecomposition> boxes_;  // several processes
   std::size_t owned_ = 0;                   // p_'s first owned_ particles are this process's; the halo follows
   std::size_t total_ = 0;                   // particles over every process
   std::vector<std::int64_t> work_;          // pairs each owned particle gathered (rebalancing)

@@ -122,7 +122,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   check_output_paths(o);
   SphSetup setup = setup_from(o);
   // Under mpirun, every process runs this function on every particle it reads; the solver keeps
-  // each one's slab. Process 0 writes the output and reports progress.
+  // each one's box. Process 0 writes the output and reports progress.
   const parallel::Communicator comm = parallel::Communicator::world();
   const bool writes = comm.rank() == 0;
   setup.settings.comm = comm;
@@ -307,7 +307,7 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   sum.final_time = solver.time();
   // What the decomposition moved, per process and step (means over the processes).
   DecompositionTraffic traffic;
-  if (const SlabDecomposition* d = solver.decomposition()) traffic = d->traffic();
+  if (const BoxDecomposition* d = solver.decomposition()) traffic = d->traffic();
   const std::vector<std::int64_t> moved =
       comm.sum({traffic.halo_particles, traffic.halo_exchanges, traffic.bytes_sent, traffic.migrated});
   const double halo_per_exchange = moved[1] ? double(moved[0]) / double(moved[1]) : 0.0;

@@ -42,7 +42,7 @@ Box box_of(double x1, double y1) {
 }
 
 // Every process's ids, on every process (gathered on 0, then broadcast).
-std::vector<std::uint64_t> all_ids(const SlabDecomposition& d, const ParticleArrays& owned) {
+std::vector<std::uint64_t> all_ids(const BoxDecomposition& d, const ParticleArrays& owned) {
   const ParticleArrays all = d.gather(owned);
   std::vector<char> bytes(all.id.size() * sizeof(std::uint64_t));
   std::memcpy(bytes.data(), all.id.data(), bytes.size());
@@ -65,17 +65,18 @@ struct Distributed {
   int nx, ny;
   ParticleArrays p = lattice(nx, ny, dp);
   CellGrid grid{box_of(nx * dp, ny * dp), 2 * h, 2};
-  SlabDecomposition d{world(), grid, 1};
+  BoxDecomposition d{world(), grid, 1};
   Distributed(int x, int y) : nx(x), ny(y) { d.distribute(p); }
 };
 
-TEST(SlabDecomposition, DistributeAndMigrateKeepEveryParticleOnceOnTheOwnerOfItsPlane) {
+TEST(BoxDecomposition, DistributeAndMigrateKeepEveryParticleOnceOnTheOwnerOfItsCell) {
   Distributed s(60, 20);
   const int nx = s.nx, ny = s.ny;
   const double dp = s.dp;
   ParticleArrays& p = s.p;
-  SlabDecomposition& d = s.d;
-  EXPECT_EQ(d.axis(), 0);  // the longest
+  BoxDecomposition& d = s.d;
+  // Two processes: two slabs across the longest axis (x); three and more: boxes, each within the grid.
+  if (world().size() == 2) EXPECT_TRUE(d.box(0).hi[0] == d.box(1).lo[0] && d.box(0).hi[1] == s.grid.ny());
   expect_each_id_once(all_ids(d, p), std::size_t(nx * ny));
   // Every particle shifted by up to a third of the box along x (as a flow that spreads):
   // most leave their slab, and each must arrive at exactly one new owner.
@@ -87,13 +88,14 @@ TEST(SlabDecomposition, DistributeAndMigrateKeepEveryParticleOnceOnTheOwnerOfIts
   }
   d.migrate(p);
   expect_each_id_once(all_ids(d, p), std::size_t(nx * ny));
-  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(d.owner_of_plane(d.plane_of(p, i)), world().rank());
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(d.owner_of(d.cell_of(p, i)), world().rank());
   EXPECT_EQ(world().sum(d.traffic().migrated) > 0, world().size() > 1);
 }
 
-TEST(SlabDecomposition, HaloHoldsEveryParticleWithinReachOfTheOwnedOnesAndNoOther) {
+TEST(BoxDecomposition, HaloHoldsEveryParticleWithinReachOfTheOwnedOnesAndNoOther) {
+  // Nearly square, so that three processes get a slab and two boxes across it.
   const double dp = 0.01, h = 0.013;
-  const int nx = 50, ny = 12;
+  const int nx = 40, ny = 36;
   ParticleArrays global = lattice(nx, ny, dp);
   // Jitter (each by its id), so that particles sit anywhere in their cells.
   for (std::size_t i = 0; i < global.size(); ++i) {
@@ -103,9 +105,13 @@ TEST(SlabDecomposition, HaloHoldsEveryParticleWithinReachOfTheOwnedOnesAndNoOthe
   }
   for (int reach : {1, 2}) {
     const CellGrid grid(box_of(nx * dp, ny * dp), 2 * h / reach, 2);
-    SlabDecomposition d(world(), grid, reach);
+    BoxDecomposition d(world(), grid, reach);
     ParticleArrays p = global;
     d.distribute(p);
+    if (world().size() == 3) {  // the second cut is across y: boxes, not slabs
+      EXPECT_EQ(d.box(1).lo[0], d.box(2).lo[0]);
+      EXPECT_EQ(d.box(1).hi[1], d.box(2).lo[1]);
+    }
     const std::size_t owned = p.size();
     const std::size_t halo = d.attach_halo(p);
     EXPECT_EQ(p.size(), owned + halo);
@@ -122,20 +128,22 @@ TEST(SlabDecomposition, HaloHoldsEveryParticleWithinReachOfTheOwnedOnesAndNoOthe
           needed.insert(global.id[k]);
     }
     for (const std::uint64_t id : needed) EXPECT_TRUE(here.count(id)) << "reach " << reach << ": neighbour id " << id << " missing";
-    // The halo is no wider than the planes within reach of the owned particles' planes.
-    int lo = grid.nx(), hi = -1;
-    for (std::size_t i = 0; i < owned; ++i) lo = std::min(lo, d.plane_of(p, i)), hi = std::max(hi, d.plane_of(p, i));
-    for (std::size_t i = owned; i < p.size(); ++i) {
-      EXPECT_GE(d.plane_of(p, i), lo - reach);
-      EXPECT_LE(d.plane_of(p, i), hi + reach);
-    }
+    // The halo is no wider than the cells within reach of the owned particles' bounding box.
+    std::array<int, 3> lo{grid.nx(), grid.ny(), 1}, hi{-1, -1, -1};
+    for (std::size_t i = 0; i < owned; ++i)
+      for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], d.cell_of(p, i)[a]), hi[a] = std::max(hi[a], d.cell_of(p, i)[a]);
+    for (std::size_t i = owned; i < p.size(); ++i)
+      for (int a = 0; a < 2; ++a) {
+        EXPECT_GE(d.cell_of(p, i)[a], lo[a] - reach);
+        EXPECT_LE(d.cell_of(p, i)[a], hi[a] + reach);
+      }
     // Owned + halo over the processes: each particle owned once.
     p.resize(owned);
     expect_each_id_once(all_ids(d, p), global.size());
   }
 }
 
-TEST(SlabDecomposition, RebalanceSharesTheWorkAndLosesNoParticle) {
+TEST(BoxDecomposition, RebalanceSharesTheWorkAndLosesNoParticle) {
   Distributed s(90, 10);
   const int nx = s.nx, ny = s.ny;
   const double dp = s.dp;
@@ -148,7 +156,7 @@ TEST(SlabDecomposition, RebalanceSharesTheWorkAndLosesNoParticle) {
   std::int64_t mine = 0, plane_max = 0;
   for (std::size_t i = 0; i < s.p.size(); ++i) mine += 1 + work_of(s.p.x[i]);
   const std::int64_t total = world().sum(mine);
-  // A plane is the unit of the cuts: no process is off its share by more than the heaviest plane.
+  // A plane is the unit of the cuts.
   const double cell = (nx * dp) / s.grid.nx();
   for (int c = 0; c < s.grid.nx(); ++c) {
     std::int64_t w = 0;
@@ -156,7 +164,8 @@ TEST(SlabDecomposition, RebalanceSharesTheWorkAndLosesNoParticle) {
       if (int(((i + 0.5) * dp) / cell) == c) w += ny * (1 + work_of((i + 0.5) * dp));
     plane_max = std::max(plane_max, w);
   }
-  EXPECT_LE(std::abs(double(mine) - double(total) / world().size()), double(plane_max))
+  // A cut per level of the bisection (two on three processes), each within the heaviest plane.
+  EXPECT_LE(std::abs(double(mine) - double(total) / world().size()), 2.0 * double(plane_max))
       << "process " << world().rank() << " has " << mine << " of " << total;
 }
 
