@@ -9,33 +9,50 @@
 namespace solidus::sph {
 
 namespace {
-std::size_t record_bytes() {
+// What a halo particle is read for: the force evaluation's view of it (position, velocity,
+// density and its equation of state's reference, mass, viscosity, temperature; whether it moves,
+// is a wall or has a prescribed motion) and the cell list's order (id). Its other fields are
+// never read before the next halo replaces it: 102 bytes a particle instead of 200.
+bool halo_field(const FieldInfo& f) {
+  static const char* const read[] = {"x", "y", "z", "vx", "vy", "vz", "density", "mass", "temperature",
+                                     "reference_density", "kinematic_viscosity", "rigid", "kind", "motion", "id"};
+  for (const char* name : read)
+    if (std::strcmp(f.state_name, name) == 0) return true;
+  return false;
+}
+
+std::size_t record_bytes(Record fields) {
   std::size_t bytes = 0;
   ParticleArrays none;
-  ParticleArrays::for_each_field(none, [&](const FieldInfo&, auto& a) { bytes += sizeof(a[0]); });
+  ParticleArrays::for_each_field(none, [&](const FieldInfo& f, auto& a) {
+    if (fields == Record::whole || halo_field(f)) bytes += sizeof(a[0]);
+  });
   return bytes;
 }
 }  // namespace
 
-void pack_particles(const ParticleArrays& p, const std::vector<std::uint32_t>& which, std::vector<char>& out) {
-  const std::size_t record = record_bytes(), start = out.size();
+void pack_particles(const ParticleArrays& p, const std::vector<std::uint32_t>& which, std::vector<char>& out,
+                    Record fields) {
+  const std::size_t record = record_bytes(fields), start = out.size();
   out.resize(start + record * which.size());
   char* at = out.data() + start;
   for (const std::uint32_t i : which)
-    ParticleArrays::for_each_field(p, [&](const FieldInfo&, const auto& a) {
+    ParticleArrays::for_each_field(p, [&](const FieldInfo& f, const auto& a) {
+      if (fields == Record::halo && !halo_field(f)) return;
       std::memcpy(at, &a[i], sizeof(a[i]));
       at += sizeof(a[i]);
     });
 }
 
-void unpack_particles(ParticleArrays& p, const std::vector<char>& bytes) {
-  const std::size_t record = record_bytes();
+void unpack_particles(ParticleArrays& p, const std::vector<char>& bytes, Record fields) {
+  const std::size_t record = record_bytes(fields);
   if (bytes.size() % record != 0) throw std::logic_error("unpack_particles: not whole particle records");
   const std::size_t old = p.size(), count = bytes.size() / record;
-  p.resize(old + count);
+  p.resize(old + count);  // the fields a halo record leaves out keep resize()'s defaults
   const char* at = bytes.data();
   for (std::size_t i = old; i < old + count; ++i)
-    ParticleArrays::for_each_field(p, [&](const FieldInfo&, auto& a) {
+    ParticleArrays::for_each_field(p, [&](const FieldInfo& f, auto& a) {
+      if (fields == Record::halo && !halo_field(f)) return;
       std::memcpy(&a[i], at, sizeof(a[i]));
       at += sizeof(a[i]);
     });
@@ -175,12 +192,12 @@ std::size_t BoxDecomposition::attach_halo(ParticleArrays& p) {
       for (int a = 0; a < 3 && near; ++a) near = cells[i][std::size_t(a)] >= b[a] - reach_ && cells[i][std::size_t(a)] <= b[3 + a] + reach_;
       if (near) which.push_back(std::uint32_t(i));
     }
-    pack_particles(p, which, send[std::size_t(q)]);
+    pack_particles(p, which, send[std::size_t(q)], Record::halo);
     traffic_.bytes_sent += std::int64_t(send[std::size_t(q)].size());
   }
   const auto received = comm_.exchange(send);
   for (int q = 0; q < size; ++q)
-    if (q != me) unpack_particles(p, received[std::size_t(q)]);
+    if (q != me) unpack_particles(p, received[std::size_t(q)], Record::halo);
   traffic_.halo_particles += std::int64_t(p.size() - owned);
   ++traffic_.halo_exchanges;
   return p.size() - owned;

@@ -85,10 +85,14 @@ class BoxDecomposition {
   DecompositionTraffic traffic_;
 };
 
-/// Every field of particles `which` of p, one record after another (bytes).
-void pack_particles(const ParticleArrays& p, const std::vector<std::uint32_t>& which, std::vector<char>& out);
-/// Appends the particles of `bytes` (pack_particles' records) to p.
-void unpack_particles(ParticleArrays& p, const std::vector<char>& bytes);
+/// What a packed particle carries: every field (migration, output), or what a halo particle is
+/// read for (domain_decomposition.cpp says which).
+enum class Record { whole, halo };
+/// The fields of particles `which` of p, one record after another (bytes).
+void pack_particles(const ParticleArrays& p, const std::vector<std::uint32_t>& which, std::vector<char>& out,
+                    Record fields = Record::whole);
+/// Appends the particles of `bytes` (pack_particles' records of the same kind) to p.
+void unpack_particles(ParticleArrays& p, const std::vector<char>& bytes, Record fields = Record::whole);
 /// The permutation that sorts p by id.
 std::vector<std::uint32_t> id_order(const ParticleArrays& p);
 
