@@ -249,25 +249,28 @@ std::vector<char> Communicator::broadcast(std::vector<char> bytes, int root) con
   return bytes;
 }
 
+void ReproducibleSums::reset() {
+  std::fill(bound_.begin(), bound_.end(), 0.0);
+  std::fill(fixed_.begin(), fixed_.end(), Int128(0));
+  std::fill(plain_.begin(), plain_.end(), 0.0);
+}
+
 void ReproducibleSums::agree_bounds(const Communicator& comm) {
-  // One max reduction per sum would be as many messages: the bounds travel as one vector of
-  // their bit patterns' order-preserving integers (non-negative doubles order as their bits).
-  std::vector<std::int64_t> bits(bound_.size());
-  for (std::size_t k = 0; k < bound_.size(); ++k) {
-    const double b = std::isnan(bound_[k]) ? std::numeric_limits<double>::infinity() : bound_[k];
-    std::memcpy(&bits[k], &b, sizeof b);
-  }
+  for (double& b : bound_)
+    if (std::isnan(b)) b = std::numeric_limits<double>::infinity();
   if (!comm.alone()) {
+    // One max reduction per sum would be as many messages: the bounds travel as one vector of
+    // their bit patterns, which order as the values do (non-negative doubles).
+    std::vector<std::int64_t> bits(bound_.size());
+    std::memcpy(bits.data(), bound_.data(), bits.size() * sizeof(double));
     const std::vector<std::int64_t> all = comm.all_gather(bits);
-    for (std::size_t q = 1; q < all.size() / std::max<std::size_t>(1, bits.size()); ++q)
+    for (std::size_t q = 0; q < std::size_t(comm.size()); ++q)
       for (std::size_t k = 0; k < bits.size(); ++k) bits[k] = std::max(bits[k], all[q * bits.size() + k]);
-    for (std::size_t k = 0; k < bits.size(); ++k) bits[k] = std::max(bits[k], all[k]);
+    std::memcpy(bound_.data(), bits.data(), bits.size() * sizeof(double));
   }
-  exponent_.assign(bound_.size(), 0);
-  for (std::size_t k = 0; k < bound_.size(); ++k) {
-    std::memcpy(&bound_[k], &bits[k], sizeof bits[k]);
+  std::fill(exponent_.begin(), exponent_.end(), 0);
+  for (std::size_t k = 0; k < bound_.size(); ++k)
     if (bound_[k] > 0.0 && std::isfinite(bound_[k])) std::frexp(bound_[k], &exponent_[k]);  // bound < 2^exponent
-  }
 }
 
 void ReproducibleSums::add(std::size_t k, double term) {
@@ -279,14 +282,14 @@ void ReproducibleSums::add(std::size_t k, double term) {
   fixed_[k] += static_cast<Int128>(std::nearbyint(std::ldexp(term, 94 - exponent_[k])));
 }
 
-std::vector<double> ReproducibleSums::finish(const Communicator& comm) {
+const std::vector<double>& ReproducibleSums::finish(const Communicator& comm) {
   comm.sum_in_place(fixed_);
-  std::vector<double> out(bound_.size());
+  std::vector<double>& out = sums_;
   bool plain = false;
   for (std::size_t k = 0; k < bound_.size(); ++k) plain = plain || !(bound_[k] > 0.0 && std::isfinite(bound_[k]));
   // Sums that were not finite (or all zero) are plain: NaN anywhere, or infinities of both
   // signs, give NaN; else an infinity wins; else every term was 0.
-  std::vector<double> plain_sums = plain_;
+  std::vector<double>& plain_sums = plain_;  // combined in place (reset() clears it)
   if (plain && !comm.alone()) {
     std::vector<std::int64_t> bits(plain_.size());
     std::memcpy(bits.data(), plain_.data(), bits.size() * sizeof(double));

@@ -79,7 +79,10 @@ class Communicator {
 /// Terms that are not finite make the sum NaN or infinite, as a plain sum would.
 class ReproducibleSums {
  public:
-  explicit ReproducibleSums(std::size_t count) : bound_(count, 0.0), fixed_(count, 0), plain_(count, 0.0) {}
+  explicit ReproducibleSums(std::size_t count)
+      : bound_(count, 0.0), exponent_(count, 0), fixed_(count, 0), plain_(count, 0.0), sums_(count, 0.0) {}
+  /// Back to no terms (for a sum taken again every step: nothing is allocated then).
+  void reset();
   /// First pass: every term of sum k.
   void bound(std::size_t k, double term) {
     const double a = term < 0 ? -term : term;
@@ -89,14 +92,15 @@ class ReproducibleSums {
   void agree_bounds(const Communicator& comm);
   /// Second pass: the same terms again.
   void add(std::size_t k, double term);
-  /// The sums over every process (collective).
-  std::vector<double> finish(const Communicator& comm);
+  /// The sums over every process (collective); valid until the next reset.
+  const std::vector<double>& finish(const Communicator& comm);
 
  private:
   std::vector<double> bound_;
   std::vector<int> exponent_;
   std::vector<Int128> fixed_;
   std::vector<double> plain_;  // used where the bound is 0, infinite or NaN
+  std::vector<double> sums_;
 };
 
 }  // namespace solidus::parallel

@@ -136,7 +136,8 @@ void FlowSolver::update_phase() {
 void FlowSolver::count_wall_heat(double dt) {
   const bool each = !wall_heat_by_id_.empty(), sources = !source_by_id_.empty();
   // Sum 0: the heat rate of the walls; 1: the coupled solver's sources (this process's particles).
-  parallel::ReproducibleSums sums(2);
+  parallel::ReproducibleSums& sums = wall_sums_;
+  sums.reset();
   auto terms = [&](auto&& take) {
     for (std::size_t i = 0; i < owned_; ++i) {
       if (p_.kind[i] != Kind::fluid) take(0, p_.mass[i] * dh_[i]);
@@ -146,7 +147,7 @@ void FlowSolver::count_wall_heat(double dt) {
   terms([&](std::size_t k, double t) { sums.bound(k, t); });
   sums.agree_bounds(s_.comm);
   terms([&](std::size_t k, double t) { sums.add(k, t); });
-  const std::vector<double> q = sums.finish(s_.comm);
+  const std::vector<double>& q = sums.finish(s_.comm);
   if (each)
     for (std::size_t i = 0; i < owned_; ++i)
       if (p_.kind[i] != Kind::fluid) wall_heat_by_id_[p_.id[i]] += dt * p_.mass[i] * dh_[i];

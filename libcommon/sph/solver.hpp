@@ -260,6 +260,7 @@ class FlowSolver {
   std::size_t total_ = 0;                   // particles over every process
   std::vector<std::int64_t> work_;          // pairs each owned particle gathered (rebalancing)
   mutable bool binding_here_ = true;        // criteria(): this process holds the binding particle
+  parallel::ReproducibleSums wall_sums_{2};  // count_wall_heat(), every step
 };
 
 }  // namespace solidus::sph
