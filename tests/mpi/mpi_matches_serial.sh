@@ -58,9 +58,12 @@ same "$work/fall-serial.h5" "$work/fall-resumed.h5" "free fall run on 2 processe
 dam3=(--config "$cases/dam-break/dam-break-3d.ini" --dp 0.006 --end-time 0.2 --snapshot-interval 0.01 --threads 1)
 "$serial_sph" "${dam3[@]}" -q --output "$work/dam3-serial.h5"
 "${mpirun[@]}" -np 2 "$mpi_sph" "${dam3[@]}" --output "$work/dam3-stopped.h5" >"$work/stop.log" 2>&1 &
-sleep 3
-kill -TERM $!
-wait $! || true
+run=$!
+# Signalled once it is stepping (its first progress line), not during start-up, when a loaded
+# machine may not yet have installed the handlers.
+for _ in $(seq 600); do grep -q "step " "$work/stop.log" && break; sleep 0.1; done
+kill -TERM $run
+wait $run || true
 if grep -q "interrupted by SIGTERM" "$work/stop.log"; then
   "${mpirun[@]}" -np 3 "$mpi_sph" "${dam3[@]}" -q --resume "$work/dam3-stopped.h5" --output "$work/dam3-stopped.h5"
   same "$work/dam3-serial.h5" "$work/dam3-stopped.h5" "3D dam break stopped by SIGTERM on 2 processes, resumed on 3"
