@@ -150,15 +150,16 @@ std::vector<std::int64_t> Communicator::all_gather(const std::vector<std::int64_
 void Communicator::sum_in_place(std::vector<Int128>& v) const {
 #ifdef SOLIDUS_WITH_MPI
   if (world_ && size_ > 1 && !v.empty()) {
-    MPI_Datatype type;
-    MPI_Op op;
-    check(MPI_Type_contiguous(16, MPI_BYTE, &type), "type");
-    MPI_Type_commit(&type);
-    MPI_Op_create(&add_int128, 1, &op);
-    const int rc = MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), type, op, MPI_COMM_WORLD);
-    MPI_Op_free(&op);
-    MPI_Type_free(&type);
-    check(rc, "sum of fixed-point sums");
+    // Made once (this runs every step): MPI_Finalize frees them.
+    static const auto type_and_op = [] {
+      std::pair<MPI_Datatype, MPI_Op> made;
+      check(MPI_Type_contiguous(16, MPI_BYTE, &made.first), "type");
+      MPI_Type_commit(&made.first);
+      check(MPI_Op_create(&add_int128, 1, &made.second), "op");
+      return made;
+    }();
+    check(MPI_Allreduce(MPI_IN_PLACE, v.data(), int(v.size()), type_and_op.first, type_and_op.second, MPI_COMM_WORLD),
+          "sum of fixed-point sums");
   }
 #else
   (void)v;

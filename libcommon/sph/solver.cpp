@@ -364,13 +364,13 @@ std::int64_t FlowSolver::evaluate_rates() {
   const bool heat = s_.heat.on();
   if (heat) fill_heat_view();
   if (!flowing()) {
-    std::int64_t pairs = compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
-    if (boxes_) pairs = 0;  // this process's particles' only, below
+    compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
+    std::int64_t pairs = 0;  // this process's particles' (the halo's rates are their owners')
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t m = cells_.order[k];
       dh_[m] = double(heat_rates_.dh_dt[k]);
-      if (boxes_ && m < owned_) pairs += heat_rates_.neighbours[k];
+      if (m < owned_) pairs += heat_rates_.neighbours[k];
     }
     add_heat_sources();
     return pairs;
@@ -696,19 +696,19 @@ double FlowSolver::probe_temperature(const std::array<double, 3>& x) const {
   auto weighted = [&](auto kernel) {
     const double reach2 = 4.0 * h * h;
     parallel::ReproducibleSums sums(2);  // sum V W, sum V W T
-    auto terms = [&](auto&& take) {
-      for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
-        const double dx = p_.x[i] - x[0], dy = p_.y[i] - x[1], dz = dim == 3 ? p_.z[i] - x[2] : 0.0;
-        const double r2 = dx * dx + dy * dy + dz * dz;
-        if (r2 >= reach2) continue;
-        const double w = p_.mass[i] / p_.rho[i] * double(kernel.value(float(std::sqrt(r2))));
-        take(0, w);
-        take(1, w * p_.temperature[i]);
-      }
-    };
-    terms([&](std::size_t k, double t) { sums.bound(k, t); });
+    // One scan over the particles; the few within the support are kept for the second pass.
+    std::vector<std::pair<double, double>> terms;
+    for (std::size_t i = 0, n = p_.size(); i < n; ++i) {
+      const double dx = p_.x[i] - x[0], dy = p_.y[i] - x[1], dz = dim == 3 ? p_.z[i] - x[2] : 0.0;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= reach2) continue;
+      const double w = p_.mass[i] / p_.rho[i] * double(kernel.value(float(std::sqrt(r2))));
+      terms.emplace_back(w, w * p_.temperature[i]);
+      sums.bound(0, w);
+      sums.bound(1, w * p_.temperature[i]);
+    }
     sums.agree_bounds(s_.comm);
-    terms([&](std::size_t k, double t) { sums.add(k, t); });
+    for (const auto& [w, wt] : terms) sums.add(0, w), sums.add(1, wt);
     const std::vector<double> sum = sums.finish(s_.comm);
     return sum[0] > 0.0 ? sum[1] / sum[0] : std::numeric_limits<double>::quiet_NaN();
   };

@@ -208,7 +208,6 @@ def point(args):
         row["front_mm"] = front * 1e3
         row["error_pct"] = 100.0 * (front * 1e3 / reference_now - 1.0)
         row["verdict"] = "stable" if abs(row["error_pct"]) <= args.bound else "inaccurate"
-    os.remove(material) if args.method == "fe" else None
     write_table(args.row, [row], ".6g")
 
 
