@@ -35,8 +35,8 @@ done
 has() { local o; for o in "${@:2}"; do [ "$o" = "$1" ] && return 0; done; return 1; }
 if has --sanitizers "$@"; then
   # gcc's ASan/UBSan runtimes come with build-essential; libFuzzer needs clang, whose runtimes
-  # (ASan, UBSan, TSan, libfuzzer) Debian 12 ships in libclang-rt-14-dev.
-  PACKAGES+=(clang libclang-rt-14-dev)
+  # (ASan, UBSan, TSan, libfuzzer) Debian 12 ships in libclang-rt-14-dev; its OpenMP is libomp.
+  PACKAGES+=(clang libclang-rt-14-dev libomp-dev)
 fi
 if has --benchmarks "$@"; then
   PACKAGES+=(python3-pysph python3-scipy)  # pipelines/benchmarks/pysph_vs_solidus.sh

@@ -1,32 +1,48 @@
 #!/usr/bin/env bash
-# The sanitizer and fuzz runs (docs/reliability.md); CI runs them after tests/run.sh.
-#   1. build-asan: the unit and verification tests built with AddressSanitizer (leaks included)
-#      and UndefinedBehaviorSanitizer (-O1; the first undefined behaviour stops the program).
-#   2. build-fuzz: the libFuzzer targets of tests/fuzz (clang), each run from its seed corpus
-#      for SOLIDUS_FUZZ_SECONDS (60) seconds.
+# The sanitizer and fuzz runs (docs/reliability.md); the test command (tests/run.sh) runs them
+# after the Release suite, and so does CI.
+#   build-asan: one clang build, every target with AddressSanitizer (leaks included) and
+#   UndefinedBehaviorSanitizer (-O1; the first undefined behaviour stops the program) and with
+#   libFuzzer's coverage instrumentation, so that the same objects make
+#   1. the unit and verification tests (ctest, without the heavy cases listed below), and
+#   2. the libFuzzer targets of tests/fuzz, each run from its seed corpus for
+#      SOLIDUS_FUZZ_SECONDS (30) seconds.
 # Fails on a failing test, on any sanitizer report (also one from a tool that a test expected
-# to fail: every report is written to a file, and any file fails the run) and on any fuzz finding.
+# to fail: every report is written to a file, and any file fails the run) and on any fuzz finding
+# of ours (tests/fuzz/triage.py sorts out the faults inside libhdf5 itself, and names them).
+#   bash tests/run-sanitizers.sh              all of it
+#   bash tests/run-sanitizers.sh --fuzz-only  the build and the fuzz runs, not the tests (a longer
+#                                             fuzz run: SOLIDUS_FUZZ_SECONDS=900 for an hour in all)
 set -euo pipefail
+tests=1
+for option in "$@"; do
+  case $option in
+    --fuzz-only) tests=0 ;;
+    *) echo "run-sanitizers.sh: unknown option '$option' (expected --fuzz-only)" >&2; exit 2 ;;
+  esac
+done
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=${SOLIDUS_JOBS:-$(nproc)}
-fuzz_seconds=${SOLIDUS_FUZZ_SECONDS:-60}
+fuzz_seconds=${SOLIDUS_FUZZ_SECONDS:-30}
 bash "$top/pipelines/setup-debian.sh" --sanitizers
 
 sanitized=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
            "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSOLIDUS_SANITIZE=address,undefined
+           -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSOLIDUS_FUZZ=ON
            -DSOLIDUS_BUILD_BENCHMARKS=OFF
+           # Without the porosity stage for now: OpenVDB's headers make its instrumented build
+           # the longest part of the build (docs/reliability.md).
+           -DSOLIDUS_WITH_OPENVDB=OFF
            # The tests are listed when ctest runs, not at build time, whose 5 s limit an
            # instrumented binary on a loaded machine can miss.
            -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST)
 if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR=$top CCACHE_NOHASHDIR=1  # as pipelines/build.sh: a clone elsewhere hits the same entries
   sanitized+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 
 reports=$top/build-asan/sanitizer-reports
-rm -rf "$reports" && mkdir -p "$reports"
-export ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1"
-export UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1"
 fail_on_reports() {
   if [ -n "$(ls -A "$1")" ]; then
     for f in "$1"/*; do echo "== $f"; cat "$f"; done >&2
@@ -35,49 +51,50 @@ fail_on_reports() {
   fi
 }
 
-echo "== sanitizers: build-asan" >&2
-# Without the porosity stage for now: OpenVDB's headers make its instrumented build the longest
-# part of the run, and solidus-pores is being rewritten (docs/reliability.md, not yet done).
-cmake -S "$top" -B "$top/build-asan" "${sanitized[@]}" -DSOLIDUS_WITH_OPENVDB=OFF >/dev/null
+echo "== sanitizers: build-asan (clang, ASan + UBSan + libFuzzer coverage)" >&2
+cmake -S "$top" -B "$top/build-asan" "${sanitized[@]}" >/dev/null
 cmake --build "$top/build-asan" -j "$jobs"
-# Left out under the sanitizers (docs/reliability.md says why): the pipeline label (whole chains
-# of stages, minutes each here, and two need solidus-pores) and the longest verification runs
-# (over 30 s each in Release: 3D lattices at rest, dam breaks, the hydrostatic tank, the SPH
-# SIGINT resume, the heating energy balance) and six of the seven tanks at rest (minutes each
-# here; the one at the default h = 1.3 dp runs). Their code runs under the sanitizers in the
-# shorter tests of the same subjects.
-heavy='^(Cases/SphLatticeAtRest\.DisplacementGrowsAtTheRateOfTheLinearAnalysis/3D_.*|SphDamBreak\..*'
-heavy+='|SphHydrostatic\.MidDepthPressureIsRhoGD|SphInterrupt\.SigintKeepsTheSnapshotsAndTheResumeEqualsAnUninterruptedRun'
-heavy+='|HeatingRun\.EnergyBalanceAndControlTracking|Cases/SphHydrostaticTankAtRest\..*/(1|1\.1|1\.38|1\.5|1\.7|2))$'
-# The reliability label too: about 75 tool runs each, timed by the wall clock; the writer code
-# they drive runs under the sanitizers in the checkpoint and resume tests.
-(cd "$top/build-asan" && ctest --output-on-failure -j "$jobs" --timeout 1800 -LE 'pipeline|reliability' -E "$heavy")
-fail_on_reports "$reports"
 
-echo "== fuzzing: build-fuzz (clang, libFuzzer, ${fuzz_seconds} s per target)" >&2
-cmake -S "$top" -B "$top/build-fuzz" "${sanitized[@]}" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DSOLIDUS_FUZZ=ON -DSOLIDUS_WITH_OPENVDB=OFF >/dev/null
+if [ $tests = 1 ]; then
+  echo "== sanitizers: the unit and verification tests" >&2
+  rm -rf "$reports" && mkdir -p "$reports"
+  # Left out under the sanitizers (docs/reliability.md says why and what covers their code):
+  # the labels pipeline (whole chains of stages through Make) and reliability (about 75 tool
+  # runs each, timed by the wall clock), the 13 cases below that take over 10 s each in Release
+  # (24 December, ctest -j2; several minutes each instrumented), and the two that take over 3
+  # minutes instrumented (30 to 70 times their Release time: the heating tool's energy balance,
+  # the seeder's count on a cylinder).
+  heavy='^(Hybrid\.SplitConductionConvergesToTheFeOnlyAndExactTemperatures|Cases/SphHydrostaticTankAtRest\..*'
+  heavy+='|Cases/SphLatticeAtRest\.DisplacementGrowsAtTheRateOfTheLinearAnalysis/3D_.*'
+  heavy+='|SphStefan\.FrontWithinTwoPercentAtTheDefaultResolutionAndErrorsFallWithRefinement'
+  heavy+='|HeatingRun\.EnergyBalanceAndControlTracking|Seeder\.CountInACylinderMeshMatchesVolumeOverDp3)$'
+  (cd "$top/build-asan" &&
+   ASAN_OPTIONS="log_path=$reports/asan:detect_leaks=1:strict_string_checks=1:check_initialization_order=1:detect_stack_use_after_return=1" \
+   UBSAN_OPTIONS="log_path=$reports/ubsan:print_stacktrace=1:halt_on_error=1" \
+     ctest --output-on-failure -j "$jobs" --timeout 1800 -LE 'pipeline|reliability' -E "$heavy")
+  fail_on_reports "$reports"
+fi
+
+echo "== fuzzing: ${fuzz_seconds} s per target" >&2
 targets=(checkpoint material gmsh config)
-cmake --build "$top/build-fuzz" -j "$jobs" --target "${targets[@]/#/fuzz_}"
-findings=$top/build-fuzz/fuzz-findings
+findings=$top/build-asan/fuzz-findings
 rm -rf "$findings" && mkdir -p "$findings"
 for t in "${targets[@]}"; do
   # New inputs go to a scratch corpus in the build folder; the committed seeds stay as they are.
-  scratch=$top/build-fuzz/fuzz-corpus/$t
+  scratch=$top/build-asan/fuzz-corpus/$t
   mkdir -p "$scratch"
   echo "== fuzz_$t" >&2
   mode=()
-  # libhdf5 1.10.8 (Debian 12) loops for ever on some corrupted files (tests/fuzz/hangs/checkpoint,
-  # docs/reliability.md): in a child process per batch, a hang of the checkpoint target is logged
-  # and the run goes on, while a crash or sanitizer report still ends it. It also crashes on some
-  # (tests/fuzz/libhdf5-crashes): this target's run can end on libhdf5's crash, which is why
-  # this script is not in CI yet.
-  if [ "$t" = checkpoint ]; then mode=(-fork=1 -ignore_timeouts=1 -ignore_ooms=0 -ignore_crashes=0); fi
+  # libhdf5 1.10.8 (Debian 12) crashes and loops for ever on some corrupted files
+  # (tests/fuzz/libhdf5-crashes, tests/fuzz/hangs, docs/reliability.md): the checkpoint target
+  # runs in a child process per batch and goes on past a crash or a hang; triage.py then
+  # replays each finding and fails the run on any that is not inside libhdf5.
+  if [ "$t" = checkpoint ]; then mode=(-fork=1 -ignore_timeouts=1 -ignore_ooms=0 -ignore_crashes=1); fi
   # Reports go to stderr here: libFuzzer saves the input that caused one in $findings.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$top/build-fuzz/tests/fuzz/fuzz_$t" "${mode[@]}" -max_total_time="$fuzz_seconds" -timeout=20 \
-      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/$t-" "$scratch" "$top/tests/fuzz/corpus/$t"
+    "$top/build-asan/tests/fuzz/fuzz_$t" "${mode[@]}" -max_total_time="$fuzz_seconds" -timeout=20 \
+      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/$t-" "$scratch" "$top/tests/fuzz/corpus/$t" ||
+    [ "$t" = checkpoint ]  # its findings are judged below; any other target's finding ends the run here
 done
-rm -f "$findings"/checkpoint-timeout-*  # the known libhdf5 hang, above
-fail_on_reports "$findings"
-echo "run-sanitizers: no sanitizer report, no fuzz finding" >&2
+python3 "$top/tests/fuzz/triage.py" "$top/build-asan/tests/fuzz/fuzz_checkpoint" "$findings"
+echo "run-sanitizers: no sanitizer report, no fuzz finding of ours" >&2

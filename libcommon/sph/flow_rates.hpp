@@ -43,7 +43,8 @@ struct PairView {
   std::vector<std::uint8_t> halo;
   void resize(std::size_t n);
   /// Fluid, or moving: a particle whose flow terms with a wall particle at rest need not vanish.
-  bool moves(std::size_t k) const { return fluid[k] != 0.0f || vx[k] != 0.0f || vy[k] != 0.0f || vz[k] != 0.0f; }
+  /// Always inlined, as CellList::coords (the instruction-set builds call it).
+  [[gnu::always_inline]] bool moves(std::size_t k) const { return fluid[k] != 0.0f || vx[k] != 0.0f || vy[k] != 0.0f || vz[k] != 0.0f; }
 };
 
 /// The particles that move — fluid, or any particle with a nonzero velocity — in cell order,

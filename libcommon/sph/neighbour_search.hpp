@@ -75,8 +75,9 @@ class CellList {
   std::uint32_t linear(int ix, int iy, int iz) const {
     return std::uint32_t(ix + n_[0] * (iy + n_[1] * iz));
   }
-  /// Window coordinates of window cell c.
-  void coords(std::uint32_t c, int& ix, int& iy, int& iz) const {
+  /// Window coordinates of window cell c. Always inlined: the pair loop's instruction-set
+  /// builds call it, and must not emit it out of line (tests/sph/isa_objects_share_no_code.sh).
+  [[gnu::always_inline]] void coords(std::uint32_t c, int& ix, int& iy, int& iz) const {
     ix = int(c % std::uint32_t(n_[0]));
     iy = int(c / std::uint32_t(n_[0]) % std::uint32_t(n_[1]));
     iz = int(c / (std::uint32_t(n_[0]) * std::uint32_t(n_[1])));

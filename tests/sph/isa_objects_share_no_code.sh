@@ -4,7 +4,8 @@
 # units compiled with -mavx2 / -mavx512*. Any inline function they emit out of line (a weak, "W"
 # or "V", symbol) could be the copy the linker keeps for the whole program, and would then run
 # AVX-512 instructions on a processor without them. This checks that those objects define no
-# weak symbol but the C++ personality reference. Usage: isa_objects_share_no_code.sh libsolidus_sph.a
+# weak symbol but the C++ personality reference and type information (RTTI is data, no code:
+# clang's -fsanitize=function emits it for the entry points' function types). Usage: isa_objects_share_no_code.sh libsolidus_sph.a
 set -euo pipefail
 lib=$1
 [ -f "$lib" ] || { echo "isa_objects_share_no_code.sh: '$lib': no such library" >&2; exit 2; }
@@ -13,7 +14,7 @@ for build in avx2 avx512; do
   grep -qE "_${build}\.cpp\.o:" <<<"$members" ||
     { echo "$lib: no ${build} objects of the pair loop's build units found (renamed?)" >&2; exit 1; }
 done
-weak=$(printf '%s\n' "$members" | grep -E ' [WVu] ' | grep -v 'DW.ref.__gxx_personality_v0' || true)
+weak=$(printf '%s\n' "$members" | grep -E ' [WVu] ' | grep -v -e 'DW.ref.__gxx_personality_v0' -e ' V typeinfo ' || true)
 if [ -n "$weak" ]; then
   echo "$lib: the instruction-set builds of the pair loop emit shared (weak) code:" >&2
   printf '%s\n' "$weak" >&2
