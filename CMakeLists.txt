@@ -29,6 +29,10 @@ if(SOLIDUS_SANITIZE)
   if(SOLIDUS_SANITIZE MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    # Third-party headers left uninstrumented (the file says which, and why).
+    add_compile_options(-fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/tests/sanitizer-ignorelist.txt)
+  endif()
 endif()
 # libFuzzer targets (tests/fuzz): clang only. Every library gets libFuzzer's coverage
 # instrumentation, so the fuzzers are guided by the parsers' branches, not only their own.

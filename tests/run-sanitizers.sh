@@ -31,9 +31,6 @@ sanitized=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-
            "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1" -DSOLIDUS_SANITIZE=address,undefined
            -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DSOLIDUS_FUZZ=ON
            -DSOLIDUS_BUILD_BENCHMARKS=OFF
-           # Without the porosity stage for now: OpenVDB's headers make its instrumented build
-           # the longest part of the build (docs/reliability.md).
-           -DSOLIDUS_WITH_OPENVDB=OFF
            # The tests are listed when ctest runs, not at build time, whose 5 s limit an
            # instrumented binary on a loaded machine can miss.
            -DCMAKE_GTEST_DISCOVER_TESTS_DISCOVERY_MODE=PRE_TEST)
@@ -43,9 +40,21 @@ if command -v ccache >/dev/null; then
 fi
 
 reports=$top/build-asan/sanitizer-reports
+# A report is a file with an error in it. What else the runtimes write there is shown, not
+# failed on: the warning that an allocation too large to make returned null
+# (allocator_may_return_null in fuzz_checkpoint, on the libhdf5 input of the corpus that asks for
+# 0xe000000004000000 bytes) and the count of suppressed libhdf5 leaks.
 fail_on_reports() {
-  if [ -n "$(ls -A "$1")" ]; then
-    for f in "$1"/*; do echo "== $f"; cat "$f"; done >&2
+  local f errors=0
+  for f in "$1"/*; do
+    [ -e "$f" ] || continue
+    if grep -qE 'ERROR: (Address|Leak|UndefinedBehavior)Sanitizer|runtime error:' "$f"; then
+      echo "== $f" >&2; cat "$f" >&2; errors=1
+    else
+      echo "run-sanitizers: note, no error in $f: $(grep -m1 -E 'WARNING|Suppressions' "$f" || head -1 "$f")" >&2
+    fi
+  done
+  if [ $errors = 1 ]; then
     echo "run-sanitizers: sanitizer reports above ($1)" >&2
     exit 1
   fi

@@ -2,6 +2,13 @@
 #include "pores/vdb_ops.hpp"
 
 #include <openvdb/openvdb.h>
+#if defined(__clang__)
+// Debian's libopenvdb is built with gcc, and clang 14 mangles some of its explicitly
+// instantiated templates differently (extractActiveVoxelSegmentMasks on a BoolTree: a
+// substitution index in the vector's allocator), so clang's call would not link against the
+// library's copy. Under clang (build-asan) the templates are instantiated here instead.
+#undef OPENVDB_USE_EXPLICIT_INSTANTIATION
+#endif
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <openvdb/tools/TopologyToLevelSet.h>

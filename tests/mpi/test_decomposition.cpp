@@ -76,7 +76,9 @@ TEST(BoxDecomposition, DistributeAndMigrateKeepEveryParticleOnceOnTheOwnerOfItsC
   ParticleArrays& p = s.p;
   BoxDecomposition& d = s.d;
   // Two processes: two slabs across the longest axis (x); three and more: boxes, each within the grid.
-  if (world().size() == 2) EXPECT_TRUE(d.box(0).hi[0] == d.box(1).lo[0] && d.box(0).hi[1] == s.grid.ny());
+  if (world().size() == 2) {
+    EXPECT_TRUE(d.box(0).hi[0] == d.box(1).lo[0] && d.box(0).hi[1] == s.grid.ny());
+  }
   expect_each_id_once(all_ids(d, p), std::size_t(nx * ny));
   // Every particle shifted by up to a third of the box along x (as a flow that spreads):
   // most leave their slab, and each must arrive at exactly one new owner.

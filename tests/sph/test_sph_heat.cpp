@@ -179,7 +179,9 @@ TEST(SphHeat, TwoBodiesInContactFollowTheErfSolution) {
                 0.5 * spread / dp, worst, interface_error, speed);
     EXPECT_LT(worst, 0.01);
     EXPECT_LT(interface_error, 0.01);
-    if (flow) EXPECT_EQ(speed, 0.0);  // a liquid at rest without gravity stays at rest
+    if (flow) {
+      EXPECT_EQ(speed, 0.0);  // a liquid at rest without gravity stays at rest
+    }
   }
 }
 
@@ -286,7 +288,9 @@ TEST(SphHeat, FixedWallsKeepTheirTemperatureAndConductingWallsConserveTheTotal) 
         fluid_max = std::max(fluid_max, last.temperature[i]);
       } else {
         wall_max = std::max(wall_max, last.temperature[i]);
-        if (walls == "fixed") EXPECT_EQ(last.temperature[i], first.temperature[i]);
+        if (walls == "fixed") {
+          EXPECT_EQ(last.temperature[i], first.temperature[i]);
+        }
       }
     }
     std::printf("[ figure ] %s walls: total enthalpy %.9e -> %.9e J/m, hottest wall %.2f C, hottest liquid %.2f C\n",
