@@ -16,6 +16,8 @@
 #   make -j2 -f pipelines/charts.mk stability-map  # the SPH flow's stability map (2D hydrostatic tank, CFL x h/dp x dp)
 #   make -j2 -f pipelines/charts.mk solidification-stability  # SPH solidification's map: solid viscosity x CFL x integrator
 #                                                  # (the closed box of freezing alloy, 42 runs)
+#   make -j2 -f pipelines/charts.mk frozen-solids  # model reduction: frozen solids on the closed box, rigid
+#                                                  # fraction x solid viscosity (12 runs, about a minute on both cores)
 #   make -j2 -f pipelines/charts.mk heat-stability  # the heat solvers' map, SPH and FE: mushy range x k_l/k_s
 #                                                  # (two-phase Stefan, 54 runs and 18 references)
 #   make -f pipelines/charts.mk pictures  # the ParaView pictures (pipelines/pictures.mk), part of all where pvbatch is installed
@@ -59,10 +61,10 @@ DAM_COMMON := $(DAM_READERS) $(BIN)/solidus-sph/solidus-sph
 
 .PHONY: all dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
         contact-conduction transient-cylinder stability-map charts-smoke stefan heat-only solidification-stability \
-        hybrid-gleeble heat-stability
+        hybrid-gleeble heat-stability frozen-solids
 all: dam-break dam-break-3d dam-break-gate dam-break-pysph dam-break-sensitivity dam-break-openfoam heating \
      contact-conduction transient-cylinder stability-map stefan heat-only solidification-stability hybrid-gleeble \
-     heat-stability
+     heat-stability frozen-solids
 charts-smoke: contact-conduction transient-cylinder stability-map solidification-stability heat-stability
 # The pictures (pipelines/pictures.mk: ParaView renders of the checkpoints) join `all` where
 # pvbatch is installed (pipelines/setup-debian.sh --paraview); `make pictures` says so where not.
@@ -228,6 +230,12 @@ $(FIG)/solidification_stability.png: $(RUNS)/solidification-box/stability/table.
 	$(STUDY).solidification_stability chart $< --figures $(FIG)
 $(RUNS)/solidification-box/stability/table.csv: FORCE
 	$(MAKE) -f $(TOP)/pipelines/solidification-box.mk OUT=$(RUNS)/solidification-box $(SOLID_SWEEP) stability
+
+frozen-solids: $(FIG)/frozen_solids.png
+$(FIG)/frozen_solids.png: $(RUNS)/solidification-box/frozen/table.csv $(STUDY_BASE) $(STUDIES)/frozen_solids.py
+	$(STUDY).frozen_solids $< --figures $(FIG)
+$(RUNS)/solidification-box/frozen/table.csv: FORCE
+	$(MAKE) -f $(TOP)/pipelines/solidification-box.mk OUT=$(RUNS)/solidification-box frozen
 
 heat-stability: $(FIG)/heat_stability_map.png
 $(FIG)/heat_stability_map.png: $(RUNS)/heat-stability/table.csv $(STUDY_BASE) $(STUDIES)/heat_stability_map.py

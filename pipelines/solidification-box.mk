@@ -7,6 +7,7 @@
 #   make -f pipelines/solidification-box.mk resume-sph     # continue a stage that stopped
 #   make -f pipelines/solidification-box.mk restart-from-sph
 #   make -j2 -f pipelines/solidification-box.mk stability  # the map's runs and its table
+#   make -j2 -f pipelines/solidification-box.mk frozen     # frozen solids as a model reduction
 #
 # The map's points, $(OUT)/stability/<integrator>-cfl<CFL>-nu<nu_s>.h5, are every solid
 # viscosity of SOLID_NUS (m^2/s, in decimals: a point's name splits at "-"; "default" leaves
@@ -40,7 +41,7 @@ SOLID_STUDY := $(STUDY_BASE) $(addprefix $(STUDIES)/,solidification_stability.py
 VOLUME_BOUND ?= 0.01
 TEMPERATURE_TOLERANCE ?= 0.1
 
-.PHONY: check stability
+.PHONY: check stability frozen
 all: check
 check: $(OUT)/check.csv
 	@column -s, -t < $<
@@ -67,14 +68,15 @@ point_nu = $(if $(filter default,$(call setting,nu,$(1))),$(call default_nu,$(ca
 SOLID_REF_NUS := $(sort $(foreach p,$(SOLID_POINTS),$(call point_nu,$(p))))
 SOLID_REFS := $(foreach n,$(SOLID_REF_NUS),reference-nu$(n))
 
-# $(call solid-run,OUTPUT,INTEGRATOR,CFL,NU): one run of the map; a guard stop is a result. Any
+# $(call solid-run,OUTPUT,INTEGRATOR,CFL,NU[,OPTIONS]): one run of the map (OPTIONS: more of the
+# tool's options); a guard stop is a result. Any
 # other failure removes the checkpoint the tool committed: make keeps it after an interrupt
 # (.SECONDARY), and the next make would take the interrupted run for a point.
 define solid-run
 @rm -f $(1).wall $(1).timing.csv
-@echo '$(SPH) --config $(INI) $(SPH_ARGS) --quiet --integrator $(2) --cfl $(3) --solid-viscosity $(4) --output $(1)'
+@echo '$(SPH) --config $(INI) $(SPH_ARGS) --quiet --integrator $(2) --cfl $(3) --solid-viscosity $(4) $(5) --output $(1)'
 @start=$$(date +%s.%N); trap : INT TERM HUP; \
-nice -n 10 $(SPH) --config $(INI) $(SPH_ARGS) --quiet --integrator $(2) --cfl $(3) --solid-viscosity $(4) \
+nice -n 10 $(SPH) --config $(INI) $(SPH_ARGS) --quiet --integrator $(2) --cfl $(3) --solid-viscosity $(4) $(5) \
   --timing $(1).timing.csv --output $(1) \
   || { status=$$?; if [ $$status -eq 1 ] && $(INFO) $(1) 2> /dev/null | grep -q '^  status: *stopped: ' && \
          ! $(INFO) $(1) | grep -q 'status: *stopped: interrupted'; then \
@@ -101,4 +103,31 @@ $(OUT)/stability/table.csv: $(foreach p,$(SOLID_POINTS) $(SOLID_REFS),$(OUT)/sta
 	$(call merge-csv,$@,$(filter %.row.csv,$^))
 
 stability: $(OUT)/stability/table.csv
+	@column -s, -t < $<
+
+# Frozen solids as a model reduction (solidus_studies.frozen_solids,
+# docs/verification/solidification-stability.md#frozen-solids): the case at the tool's defaults
+# (symplectic, CFL FROZEN_CFL) with particles rigid from the solid fraction of FROZEN_FRACTIONS,
+# at each solid viscosity of FROZEN_NUS ("default": h c0/(8 CFL)); each point,
+# $(OUT)/frozen/rigid<f>-nu<nu_s>.h5, is judged against the full model (rigid only when fully
+# solid, f = 1) at its solid viscosity, with the map's bounds.
+FROZEN_FRACTIONS ?= 0.5 0.7 0.9 1
+FROZEN_NUS       ?= 0.001 default 0.03
+FROZEN_CFL       ?= 0.2
+FROZEN_POINTS := $(foreach n,$(FROZEN_NUS),$(foreach f,$(FROZEN_FRACTIONS),rigid$(f)-nu$(n)))
+$(OUT)/frozen:
+	mkdir -p $@
+$(OUT)/frozen/%.h5: $(INI) $(MATERIAL) $(SPH) $(INFO) | $(OUT)/frozen
+	$(call solid-run,$@,symplectic,$(FROZEN_CFL),$(patsubst default,0,$(call setting,nu,$*)),--rigid-solid-fraction $(call setting,rigid,$*))
+$(foreach p,$(FROZEN_POINTS),$(eval $(OUT)/frozen/$(p).row.csv: $(OUT)/frozen/rigid1-nu$(call setting,nu,$(p)).h5))
+$(OUT)/frozen/%.row.csv: $(OUT)/frozen/%.h5 $(SOLID_STUDY)
+	$(STUDY).solidification_stability point $< --material $(MATERIAL) --bound $(VOLUME_BOUND) \
+	  --temperature-tolerance $(TEMPERATURE_TOLERANCE) --wall $<.wall --timing $<.timing.csv \
+	  $(if $(filter-out $<,$(filter $(OUT)/frozen/rigid1-%,$^)),--reference $(filter-out $<,$(filter $(OUT)/frozen/rigid1-%,$^)) --time-bound $(TIME_BOUND)) \
+	  --row $@
+$(eval $(call point-list,$(OUT)/frozen/points.txt,$(FROZEN_POINTS) cfl$(FROZEN_CFL)))
+$(OUT)/frozen/table.csv: $(foreach p,$(FROZEN_POINTS),$(OUT)/frozen/$(p).row.csv) $(OUT)/frozen/points.txt
+	$(call merge-csv,$@,$(filter %.row.csv,$^))
+
+frozen: $(OUT)/frozen/table.csv
 	@column -s, -t < $<

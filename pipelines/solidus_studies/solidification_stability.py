@@ -141,6 +141,7 @@ def point(args):
             force_evaluations = float(rows[0]["force_evaluations"])
     role = "reference" if os.path.basename(args.checkpoint).startswith("reference-") else "point"
     r = dict(role=role, integrator=integrator, cfl=float(cfg["cfl"]), solid_viscosity_option=nu_option,
+             rigid_solid_fraction=float(cfg.get("rigid-solid-fraction", "1")),
              solid_viscosity=nu_s, default_viscosity=nu_option == 0.0, nu_s_over_nu_l=nu_s / nu_l,
              verdict=verdict, criterion=criterion, reason=reason,
              volume_error=volume_error, bound=args.bound, temperature_excursion_K=excursion,
@@ -156,6 +157,7 @@ def point(args):
 
 
 FLOATS = ("reference_freezing_time_s", "freezing_time_error", "time_bound", "cfl", "solid_viscosity_option",
+          "rigid_solid_fraction",
           "solid_viscosity", "nu_s_over_nu_l", "volume_error", "bound",
           "temperature_excursion_K", "freezing_time_s", "time_reached_s", "mean_dt_s", "median_dt_s",
           "viscous_bound_share", "viscous_limit_s", "wall_s", "solver_wall_s", "force_evaluations")

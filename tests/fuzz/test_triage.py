@@ -14,7 +14,7 @@ failures = 0
 
 def triage(report, exit_code):
     with tempfile.TemporaryDirectory() as work:
-        fuzzer = os.path.join(work, "fuzzer")
+        fuzzer = os.path.join(work, "fuzz_checkpoint")  # the name the reports give its frames
         with open(fuzzer, "w") as f:
             f.write(f"#!/bin/sh\ncat '{report}'\nexit {exit_code}\n" if report else f"#!/bin/sh\nexit {exit_code}\n")
         os.chmod(fuzzer, 0o755)

@@ -53,9 +53,13 @@ def stacks(report):
     return result
 
 
-def innermost_cause(stack):
+def innermost_cause(stack, fuzzer):
+    # The runtimes linked into the fuzzer itself (ASan's interceptors, some under the plain names
+    # of what they intercept: strdup, memcpy) have no source line there, only the binary and an
+    # offset; every frame of our code, built with -g, has its source file and line.
+    in_fuzzer = "/" + os.path.basename(fuzzer) + "+0x"
     for function, where in stack:
-        if PASS_THROUGH_FUNCTION.match(function) or PASS_THROUGH_WHERE.search(where):
+        if PASS_THROUGH_FUNCTION.match(function) or PASS_THROUGH_WHERE.search(where) or in_fuzzer in where:
             continue
         return function, where
     return None
@@ -75,7 +79,7 @@ def classify(fuzzer, finding):
         report, code = (e.stdout or b"").decode(errors="replace"), None
     if code == 0:
         return "ours", "does not fail when replayed on its own"
-    causes = [innermost_cause(s) for s in stacks(report)]
+    causes = [innermost_cause(s, fuzzer) for s in stacks(report)]
     causes = [c for c in causes if c is not None]
     error = next((l.strip() for l in report.splitlines() if "ERROR:" in l or "runtime error:" in l), "no report line")
     if causes and all(LIBHDF5.search(where) for _, where in causes):
