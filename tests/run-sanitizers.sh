@@ -6,7 +6,7 @@
 #   libFuzzer's coverage instrumentation, so that the same objects make
 #   1. the unit and verification tests (ctest, without the heavy cases listed below), and
 #   2. the libFuzzer targets of tests/fuzz, each run from its seed corpus for
-#      SOLIDUS_FUZZ_SECONDS (30) seconds.
+#      SOLIDUS_FUZZ_SECONDS (30) seconds, from the random seed SOLIDUS_FUZZ_SEED (1).
 # Fails on a failing test, on any sanitizer report (also one from a tool that a test expected
 # to fail: every report is written to a file, and any file fails the run) and on any fuzz finding
 # of ours (tests/fuzz/triage.py sorts out the faults inside libhdf5 itself, and names them).
@@ -25,6 +25,10 @@ export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 jobs=${SOLIDUS_JOBS:-$(nproc)}
 fuzz_seconds=${SOLIDUS_FUZZ_SECONDS:-30}
+# libFuzzer's random seed: fixed by default, so that a run of the test command explores the same
+# inputs as the last (CI does not fail at random on what a longer run would find; those runs,
+# SOLIDUS_FUZZ_SEED=0 for a seed from the clock, are what finds new inputs).
+fuzz_seed=${SOLIDUS_FUZZ_SEED:-1}
 bash "$top/pipelines/setup-debian.sh" --sanitizers
 
 sanitized=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
@@ -101,7 +105,7 @@ for t in "${targets[@]}"; do
   if [ "$t" = checkpoint ]; then mode=(-fork=1 -ignore_timeouts=1 -ignore_ooms=0 -ignore_crashes=1); fi
   # Reports go to stderr here: libFuzzer saves the input that caused one in $findings.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "$top/build-asan/tests/fuzz/fuzz_$t" "${mode[@]}" -max_total_time="$fuzz_seconds" -timeout=20 \
+    "$top/build-asan/tests/fuzz/fuzz_$t" "${mode[@]}" -seed="$fuzz_seed" -max_total_time="$fuzz_seconds" -timeout=20 \
       -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$findings/$t-" "$scratch" "$top/tests/fuzz/corpus/$t" ||
     [ "$t" = checkpoint ]  # its findings are judged below; any other target's finding ends the run here
 done

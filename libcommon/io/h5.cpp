@@ -86,6 +86,23 @@ std::size_t element_count(const Shape& shape) {
   return n;
 }
 
+// The elements an extent read from a file claims, refused where the file could not hold them:
+// a corrupted extent would otherwise be allocated as it stands (fuzz_checkpoint found a list of
+// 2.7e14 strings, 2 PiB of pointers) or its product would overflow. The bound: the file's size
+// times zlib's largest ratio (about 1032:1; deflate is the only filter the checkpoints use), at
+// `file_bytes` per element (8 for a double; 16 for a variable-length string's heap reference).
+std::size_t storable_count(hid_t file, const std::string& where, const Shape& shape, std::size_t file_bytes) {
+  hsize_t file_size = 0;
+  H5Fget_filesize(file, &file_size);
+  const double bound = 1032.0 * double(file_size) + double(1 << 20);
+  double bytes = double(file_bytes);
+  for (auto d : shape) bytes *= double(d);
+  if (bytes > bound)
+    throw InputError(where + "extent " + shape_to_string(shape) + " is more than the file (" +
+                     std::to_string(file_size) + " bytes) can hold");
+  return element_count(shape);
+}
+
 template <class T>
 hid_t native_type();
 template <> hid_t native_type<double>() { return H5T_NATIVE_DOUBLE; }
@@ -357,7 +374,7 @@ std::vector<T> read_impl(const File& f, const std::string& path, const Shape& ex
   Handle type(H5Dget_type(ds.get()));
   if (H5Tget_class(type.get()) != expected_class)
     throw InputError(f.where(path) + "expected " + class_name + " data");
-  std::vector<T> data(element_count(shape));
+  std::vector<T> data(storable_count(f.id(), f.where(path), shape, sizeof(T)));
   if (!data.empty() &&
       H5Dread(ds.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
     throw InputError(f.where(path) + "cannot read dataset (values out of range for " + class_name + "?)");
@@ -397,7 +414,7 @@ std::vector<std::string> File::read_strings(const std::string& path) const {
   Handle ftype(H5Dget_type(ds.get()));
   if (H5Tget_class(ftype.get()) != H5T_STRING) throw InputError(where(path) + "expected string data");
   Handle type = vlen_string_type();
-  std::vector<char*> ptrs(static_cast<std::size_t>(shape[0]), nullptr);
+  std::vector<char*> ptrs(storable_count(id(), where(path), shape, 16), nullptr);
   if (!ptrs.empty() && H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0)
     throw InputError(where(path) + "cannot read strings (expected variable-length UTF-8)");
   std::vector<std::string> out;
@@ -520,7 +537,7 @@ std::int64_t File::attr_int(const std::string& object, const std::string& name) 
 std::vector<double> File::attr_doubles(const std::string& object, const std::string& name) const {
   Handle a = open_attr(*this, object, name);
   const Shape s = attr_shape(a);
-  std::vector<double> v(s.empty() ? 1 : element_count(s));
+  std::vector<double> v(s.empty() ? 1 : storable_count(id(), where(object) + "attribute '" + name + "': ", s, 8));
   if (!v.empty()) H5Aread(a.get(), H5T_NATIVE_DOUBLE, v.data());
   return v;
 }
@@ -532,7 +549,7 @@ std::vector<std::string> File::attr_strings(const std::string& object, const std
   if (H5Tget_class(ftype.get()) != H5T_STRING || s.size() != 1)
     throw InputError(where(object) + "attribute '" + name + "': expected a list of strings");
   Handle type = vlen_string_type();
-  std::vector<char*> ptrs(static_cast<std::size_t>(s[0]), nullptr);
+  std::vector<char*> ptrs(storable_count(id(), where(object) + "attribute '" + name + "': ", s, 16), nullptr);
   if (!ptrs.empty()) H5Aread(a.get(), type.get(), ptrs.data());
   std::vector<std::string> out;
   for (char* p : ptrs) {
