@@ -6,7 +6,8 @@
 Replays every input libFuzzer saved in FINDINGS_DIR (crash-*, leak-*, timeout-*, oom-*) on its
 own with FUZZER and reads the report's stack traces. A finding is libhdf5's when, in every stack
 of its report, the innermost frame that is not the sanitizer's, libFuzzer's or the C and C++
-runtime's is inside libhdf5's shared object: the fault happened in Debian's libhdf5 (1.10.8),
+runtime's (frames in FUZZER itself without a source line are the runtimes linked into it) is
+inside libhdf5's shared object: the fault happened in Debian's libhdf5 (1.10.8),
 on a corrupted file it should have refused, and no code of ours can prevent it. Anything else is
 ours: a frame of our code innermost, a report without a stack, or an input that does not fail
 when replayed on its own (a finding that cannot be shown is not waved through).
