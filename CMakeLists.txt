@@ -46,10 +46,18 @@ endif()
 
 # ---- dependencies (all Debian 12 packages, see pipelines/setup-debian.sh) ----
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# The MPI build writes its checkpoints through parallel HDF5 (Debian's libhdf5-openmpi-dev, MPI-IO);
+# the build without MPI keeps the serial library (both are installed side by side).
+set(HDF5_PREFER_PARALLEL ${SOLIDUS_MPI})
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 if(SOLIDUS_MPI)
-  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_package(MPI REQUIRED COMPONENTS C CXX)
+  if(NOT HDF5_IS_PARALLEL)
+    message(FATAL_ERROR "SOLIDUS_MPI needs parallel HDF5 (libhdf5-openmpi-dev; pipelines/setup-debian.sh installs it), found ${HDF5_C_LIBRARIES} (in a build folder configured before it: remove its CMakeCache.txt)")
+  endif()
+elseif(HDF5_IS_PARALLEL)
+  message(FATAL_ERROR "the build without MPI needs the serial HDF5 (libhdf5-dev), found the parallel ${HDF5_C_LIBRARIES}")
 endif()
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)

@@ -21,8 +21,12 @@ add_library(solidus_common STATIC
 )
 target_include_directories(solidus_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(solidus_common SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS} ${CLI11_INCLUDE_DIR})
-target_link_libraries(solidus_common PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX
+# solidus_parallel: the processes a checkpoint writer shares its file with (parallel/communicator.hpp).
+target_link_libraries(solidus_common PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX solidus_parallel
                       PRIVATE OpenSSL::Crypto)
+if(SOLIDUS_MPI)  # parallel HDF5's hdf5.h includes mpi.h
+  target_link_libraries(solidus_common PUBLIC MPI::MPI_C)
+endif()
 target_compile_definitions(solidus_common PRIVATE SOLIDUS_VERSION="${PROJECT_VERSION}")
 # The source revision, recorded in every checkpoint's provenance: `git describe` at every build
 # (core/source_revision.cmake rewrites the header only when it changes, so only version.cpp

@@ -22,6 +22,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   libssl-dev             # SHA-256 of input checkpoints (OpenSSL's EVP)
   libopenmpi-dev openmpi-bin  # the MPI build of solidus-sph (SOLIDUS_MPI), which CI builds and tests
+  libhdf5-openmpi-dev    # ... and its parallel checkpoint writing (MPI-IO); beside the serial libhdf5-dev
   ccache                 # pipelines/build.sh: the MPI build shares the serial build's objects
   python3-h5py python3-numpy python3-matplotlib  # docs: reading checkpoints without our code, charts
 )

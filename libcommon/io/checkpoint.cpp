@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <type_traits>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -63,40 +64,6 @@ void require_finite(const std::vector<double>& v, const std::string& what) {
       throw RunError(what + ": value " + std::to_string(i) + " is not finite; refusing to write it");
 }
 
-// A record of the particle species: the dataset plus openPMD's attributes.
-void write_scalar_record(h5::File& f, const std::string& path, const std::vector<double>& v,
-                         const std::string& unit) {
-  require_finite(v, f.where(path));
-  f.write(path, v, {static_cast<std::int64_t>(v.size())}, unit);
-  f.set_attr(path, "unitSI", 1.0);
-  f.set_attr(path, "unitDimension", unit_dimension(unit));
-  f.set_attr(path, "timeOffset", 0.0);
-}
-
-template <class T>
-void write_integer_record(h5::File& f, const std::string& path, const std::vector<T>& v) {
-  f.write(path, v, {static_cast<std::int64_t>(v.size())}, "1");
-  f.set_attr(path, "unitSI", 1.0);
-  f.set_attr(path, "unitDimension", unit_dimension("1"));
-  f.set_attr(path, "timeOffset", 0.0);
-}
-
-void write_vector_record(h5::File& f, const std::string& path, const std::vector<double>& x,
-                         const std::vector<double>& y, const std::vector<double>& z,
-                         const std::string& unit) {
-  f.ensure_group(path);
-  const auto n = static_cast<std::int64_t>(x.size());
-  const std::pair<const char*, const std::vector<double>*> comps[] = {{"x", &x}, {"y", &y}, {"z", &z}};
-  for (const auto& [name, data] : comps) {
-    const std::string p = path + "/" + name;
-    require_finite(*data, f.where(p));
-    f.write(p, *data, {n}, unit);
-    f.set_attr(p, "unitSI", 1.0);
-  }
-  f.set_attr(path, "unitDimension", unit_dimension(unit));
-  f.set_attr(path, "timeOffset", 0.0);
-}
-
 // Mass per unit of the run's measure: kg in 3D, kg per metre of depth in 2D.
 const char* mass_unit(int dimension) { return dimension == 2 ? "kg/m" : "kg"; }
 
@@ -126,39 +93,135 @@ void refuse_overwriting_inputs(const fs::path& target, const Header& header) {
   }
 }
 
-void write_particles(h5::File& f, const std::string& base, const particles::ParticleSet& p, int dimension) {
-  p.validate(f.where(base));
-  const auto n = static_cast<std::int64_t>(p.size());
+// Every per-particle dataset of a species, in the order written: f(record, component or
+// nullptr, values, unit). One list for writing them whole, for reserving them at the full length
+// of a run on several processes, and for each process's rows of them.
+template <class F>
+void for_each_particle_dataset(const particles::ParticleSet& p, int dimension, F&& f) {
+  for (const auto& [c, v] : {std::pair{"x", &p.x}, std::pair{"y", &p.y}, std::pair{"z", &p.z}}) f("position", c, *v, "m");
+  for (const auto& [c, v] : {std::pair{"x", &p.vx}, std::pair{"y", &p.vy}, std::pair{"z", &p.vz}}) f("velocity", c, *v, "m/s");
+  f("mass", nullptr, p.mass, mass_unit(dimension));
+  f("density", nullptr, p.density, "kg/m^3");
+  f("enthalpy", nullptr, p.enthalpy, "J/kg");
+  f("temperature", nullptr, p.temperature, "K");
+  f("smoothing_length", nullptr, p.smoothing_length, "m");
+  f("kind", nullptr, p.kind, "1");
+  f("node_id", nullptr, p.node_id, "1");
+  f("id", nullptr, p.id, "1");
+  for (const auto& [name, e] : p.extra) f(name.c_str(), nullptr, e.values, e.unit);
+}
+
+// A species with openPMD's attributes. `total`: its datasets are reserved at that length for
+// the processes of a run to write their rows into (h5::SharedFile), not written from `p`.
+void write_particles(h5::File& f, const std::string& base, const particles::ParticleSet& p, int dimension,
+                     std::optional<std::int64_t> total = std::nullopt) {
+  const std::int64_t n = total.value_or(static_cast<std::int64_t>(p.size()));
   f.ensure_group(base);
-  write_vector_record(f, base + "/position", p.x, p.y, p.z, "m");
-  // openPMD requires positionOffset; ours is always zero (constant record components).
-  f.ensure_group(base + "/positionOffset");
-  for (const char* c : {"x", "y", "z"}) {
-    const std::string q = base + "/positionOffset/" + c;
-    f.ensure_group(q);
-    f.set_attr(q, "value", 0.0);
-    f.set_attr(q, "shape", std::vector<double>{double(n)});
-    f.set_attr(q, "unitSI", 1.0);
-  }
-  f.set_attr(base + "/positionOffset", "unitDimension", unit_dimension("m"));
-  f.set_attr(base + "/positionOffset", "timeOffset", 0.0);
-  write_vector_record(f, base + "/velocity", p.vx, p.vy, p.vz, "m/s");
-  write_scalar_record(f, base + "/mass", p.mass, mass_unit(dimension));
-  write_scalar_record(f, base + "/density", p.density, "kg/m^3");
-  write_scalar_record(f, base + "/enthalpy", p.enthalpy, "J/kg");
-  write_scalar_record(f, base + "/temperature", p.temperature, "K");
-  write_scalar_record(f, base + "/smoothing_length", p.smoothing_length, "m");
-  write_integer_record(f, base + "/kind", p.kind);
-  write_integer_record(f, base + "/node_id", p.node_id);
-  write_integer_record(f, base + "/id", p.id);
+  for_each_particle_dataset(p, dimension, [&](const std::string& record, const char* component, const auto& v,
+                                              const std::string& unit) {
+    using T = typename std::remove_reference_t<decltype(v)>::value_type;
+    const std::string path = base + "/" + record + (component ? std::string("/") + component : std::string());
+    if (total) f.reserve<T>(path, {n}, unit); else f.write(path, v, {n}, unit);
+    f.set_attr(path, "unitSI", 1.0);
+    if (component && std::string(component) != "z") return;
+    const std::string r = base + "/" + record;
+    f.set_attr(r, "unitDimension", unit_dimension(unit));
+    f.set_attr(r, "timeOffset", 0.0);
+    if (record != "position") return;
+    // openPMD requires positionOffset; ours is always zero (constant record components).
+    f.ensure_group(base + "/positionOffset");
+    for (const char* c : {"x", "y", "z"}) {
+      const std::string q = base + "/positionOffset/" + c;
+      f.ensure_group(q);
+      f.set_attr(q, "value", 0.0);
+      f.set_attr(q, "shape", std::vector<double>{double(n)});
+      f.set_attr(q, "unitSI", 1.0);
+    }
+    f.set_attr(base + "/positionOffset", "unitDimension", unit_dimension("m"));
+    f.set_attr(base + "/positionOffset", "timeOffset", 0.0);
+  });
   std::vector<std::string> extras;
-  for (const auto& [name, e] : p.extra) {
-    write_scalar_record(f, base + "/" + name, e.values, e.unit);
-    extras.push_back(name);
-  }
+  for (const auto& [name, e] : p.extra) extras.push_back(name);
   f.set_attr(base, "extra_records", extras);
 }
 
+// What can refuse a species before anything is written (its lengths; values not finite).
+void check_particles(const particles::ParticleSet& p, const std::string& where) {
+  p.validate(where);
+  for (const auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.mass, &p.density, &p.enthalpy, &p.temperature,
+                        &p.smoothing_length})
+    require_finite(*v, where);
+  for (const auto& [name, e] : p.extra) require_finite(e.values, where + name + ": ");
+}
+
+// A species without its values: what reserving its datasets needs (the extra records' names and units).
+particles::ParticleSet outline_of(const particles::ParticleSet& p) {
+  particles::ParticleSet o;
+  for (const auto& [name, e] : p.extra) o.extra[name].unit = e.unit;
+  return o;
+}
+
+// A snapshot written into `f`: its particles as write_particles() does with `total`.
+void write_snapshot_into(h5::File& f, const Snapshot& s, const std::string& base, int dimension,
+                         std::optional<std::int64_t> total) {
+  f.remove(base);
+  f.ensure_group(base);
+  f.set_attr(base, "time", s.time);
+  f.set_attr(base, "dt", s.dt);
+  f.set_attr(base, "timeUnitSI", 1.0);
+  auto write_fields = [&](const std::map<std::string, Field>& fields, const char* kind, const char* count_path) {
+    if (fields.empty()) return;
+    const auto count = f.shape_of(count_path)[0];
+    for (const auto& [name, field] : fields) {
+      h5::Shape shape{count};
+      if (field.components > 1) shape.push_back(field.components);
+      f.write(base + "/mesh/" + kind + "/" + name, field.values, shape, field.unit);
+    }
+  };
+  write_fields(s.nodal, "nodal", "/mesh/nodes");
+  write_fields(s.element, "element", "/mesh/tetrahedra");
+  for (const auto& [species, p] : s.particles) write_particles(f, base + "/particles/" + species, p, dimension, total);
+}
+
+// A solver's state written into `f`; the arrays of `reserved` (names: reals or integers) are
+// reserved at `total` for the processes' rows.
+struct ReservedArrays {
+  std::vector<std::string> reals, integers;
+  std::int64_t total = 0;
+};
+void write_state_into(h5::File& f, const SolverState& st, const std::string& base, const ReservedArrays& reserved) {
+  // The same arrays as the last state's, of the same lengths (a stage's state with each
+  // snapshot): written in place, so that the file does not grow by a state per snapshot.
+  auto keys = [](const auto& m, const std::vector<std::string>& more) {
+    std::vector<std::string> k = more;
+    for (const auto& [name, v] : m) k.push_back(name);
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  if (f.is_group(base) && f.children(base + "/reals") == keys(st.reals, reserved.reals) &&
+      f.children(base + "/integers") == keys(st.integers, reserved.integers) &&
+      f.children(base + "/text") == keys(st.text, {})) {
+    bool in_place = true;
+    for (const auto& [k, v] : st.reals) in_place = in_place && f.overwrite(base + "/reals/" + k, v);
+    for (const auto& [k, v] : st.integers) in_place = in_place && f.overwrite(base + "/integers/" + k, v);
+    for (const auto& k : reserved.reals) in_place = in_place && f.holds_array<double>(base + "/reals/" + k, reserved.total);
+    for (const auto& k : reserved.integers)
+      in_place = in_place && f.holds_array<std::int64_t>(base + "/integers/" + k, reserved.total);
+    if (in_place) {
+      for (const auto& [k, v] : st.text) f.write_strings(base + "/text/" + k, {v});
+      return;
+    }
+  }
+  f.remove(base);
+  f.ensure_group(base + "/reals");
+  f.ensure_group(base + "/integers");
+  f.ensure_group(base + "/text");
+  for (const auto& [k, v] : st.reals) f.write(base + "/reals/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
+  for (const auto& [k, v] : st.integers) f.write(base + "/integers/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
+  for (const auto& k : reserved.reals) f.reserve<double>(base + "/reals/" + k, {reserved.total}, "");
+  for (const auto& k : reserved.integers) f.reserve<std::int64_t>(base + "/integers/" + k, {reserved.total}, "");
+  for (const auto& [k, v] : st.text) f.write_strings(base + "/text/" + k, {v});
+}
 
 }  // namespace
 
@@ -195,7 +258,10 @@ const std::vector<double>& Series::column(const std::string& name) const {
 // ---------------------------------------------------------------- writer
 
 CheckpointWriter::CheckpointWriter(AtomicOutput output, std::unique_ptr<h5::File> file)
-    : output_(std::move(output)), file_(std::move(file)) {}
+    : output_(std::move(output)), target_(output_->target()), temporary_(output_->temporary()), file_(std::move(file)) {}
+
+CheckpointWriter::CheckpointWriter(const fs::path& target, const parallel::Communicator& comm)
+    : target_(target), temporary_(temporary_path(target)), comm_(comm) {}
 
 fs::path CheckpointWriter::partial_path(const fs::path& target) { return target.string() + ".partial"; }
 
@@ -238,10 +304,11 @@ AtomicOutput CheckpointWriter::claim(const fs::path& target, bool resuming_its_p
 }
 
 CheckpointWriter::CheckpointWriter(const fs::path& target, const Header& header)
-    : output_(claim(target, false)), dimension_(header.dimension) {
+    : output_(claim(target, false)), target_(output_->target()), temporary_(output_->temporary()),
+      dimension_(header.dimension) {
   refuse_overwriting_inputs(target, header);
   try {
-    file_ = std::make_unique<h5::File>(h5::File::create(output_.temporary(), false));
+    file_ = std::make_unique<h5::File>(h5::File::create(temporary_, false));
   } catch (const RunError&) {  // named by the target: the temporary file's name means nothing to the user
     throw RunError(target.string() + ": cannot create a file in its directory");
   }
@@ -298,7 +365,7 @@ CheckpointWriter::~CheckpointWriter() {
 // file once the names are swapped, so the writer's files are opened without it.
 void CheckpointWriter::lock_temporary() {
   unlock_temporary();
-  lock_fd_ = ::open(output_.temporary().c_str(), O_RDONLY | O_CLOEXEC);
+  lock_fd_ = ::open(temporary_.c_str(), O_RDONLY | O_CLOEXEC);
   if (lock_fd_ >= 0) ::flock(lock_fd_, LOCK_EX | LOCK_NB);
 }
 
@@ -308,11 +375,14 @@ void CheckpointWriter::unlock_temporary() {
 }
 
 h5::File& CheckpointWriter::file() {
+  if (!leads()) throw RunError(target().string() + ": written to directly by a process other than 0 (a bug)");
   if (has_partial_) throw RunError(target().string() + ": written to directly after a flush (a bug)");
   return *file_;
 }
 
-void CheckpointWriter::fail() {
+void CheckpointWriter::fail() { throw RunError(failure()); }
+
+std::string CheckpointWriter::failure() {
   if (failed_.empty()) {
     const fs::path partial = partial_path(target());
     failed_ = target().string() + ": cannot write checkpoint (disk full or file-size limit?); ";
@@ -322,11 +392,12 @@ void CheckpointWriter::fail() {
     else
       failed_ += "nothing was written in its place";
   }
-  throw RunError(failed_);
+  return failed_;
 }
 
 void CheckpointWriter::apply(Op op) {
   if (!failed_.empty()) throw RunError(failed_);
+  if (!leads()) return;  // process 0's
   killpoint("before a write");
   try {
     op(*file_);
@@ -334,7 +405,158 @@ void CheckpointWriter::apply(Op op) {
     fail();
   }
   killpoint("after a write");
-  if (has_partial_) since_flush_.push_back(std::move(op));
+  if (has_partial_) since_flush_.push_back({std::move(op), nullptr});
+}
+
+// ---- several processes, one file
+
+void CheckpointWriter::share_with(const parallel::Communicator& comm) {
+  if (comm.rank() != 0) throw RunError(target().string() + ": shared from a process other than 0 (a bug)");
+  comm_ = comm;
+}
+
+std::unique_ptr<CheckpointWriter> CheckpointWriter::follower(const fs::path& target, const parallel::Communicator& comm) {
+  if (comm.rank() == 0) throw RunError(target.string() + ": a follower on process 0 (a bug)");
+  return std::unique_ptr<CheckpointWriter>(new CheckpointWriter(target, comm));
+}
+
+void CheckpointWriter::agree(const std::string& error, bool sticky) {
+  if (comm_.alone()) {
+    if (!error.empty()) throw RunError(error);
+    return;
+  }
+  const auto failed = comm_.all_gather({error.empty() ? 0 : 1});
+  const auto first = std::find(failed.begin(), failed.end(), 1);
+  if (first == failed.end()) return;
+  const std::vector<char> text = comm_.broadcast(std::vector<char>(error.begin(), error.end()), int(first - failed.begin()));
+  const std::string message(text.begin(), text.end());
+  if (sticky) failed_ = message;
+  throw RunError(message);
+}
+
+void CheckpointWriter::write_rows(const RowsToWrite& rows) {
+  // Process 0 closes its view of the file, every process opens it through MPI-IO and writes its
+  // rows, and process 0 opens it again: libhdf5 opens a file once per process, with one driver.
+  std::string error;
+  if (leads()) {
+    try {
+      file_->close();
+    } catch (const RunError&) {
+      error = failure();
+    }
+    file_.reset();
+  }
+  agree(error, true);
+  try {
+    h5::SharedFile shared(temporary_);
+    for (const auto& [path, values] : rows.datasets)
+      std::visit([&, &path = path](const auto& v) { shared.write_rows(path, v, rows.offset); }, values);
+    shared.close();
+  } catch (const RunError& e) {
+    error = leads() ? failure() : std::string(e.what());
+  }
+  if (leads() && error.empty()) {
+    try {
+      file_ = std::make_unique<h5::File>(h5::File::open_rw(temporary_, false));
+    } catch (const std::exception&) {
+      error = failure();
+    }
+  }
+  agree(error, true);
+}
+
+void CheckpointWriter::apply_shared(Op layout, std::shared_ptr<const RowsToWrite> rows) {
+  if (!failed_.empty()) throw RunError(failed_);
+  std::string error;
+  if (leads()) {
+    try {
+      layout(*file_);
+    } catch (const RunError&) {  // what libhdf5 could not write, in the temporary file
+      error = failure();
+    }
+  }
+  agree(error, true);
+  write_rows(*rows);
+  if (has_partial_) since_flush_.push_back({leads() ? std::move(layout) : Op(), std::move(rows)});
+}
+
+void CheckpointWriter::write_snapshot(const Snapshot& s, const Rows& rows) {
+  if (comm_.alone()) {  // the rows are all the particles
+    for (const auto& [species, p] : s.particles)
+      if (rows.offset != 0 || std::int64_t(p.size()) != rows.total)
+        throw RunError(target().string() + ": rows " + std::to_string(rows.offset) + " of " + std::to_string(rows.total) +
+                       " of species " + species + " on one process (a bug)");
+    write_snapshot(s);
+    return;
+  }
+  const std::string base = step_path(s.step);
+  std::string error;
+  try {
+    check_snapshot(s);
+  } catch (const std::exception& e) {  // InputError (lengths, kinds) or RunError (values)
+    error = e.what();
+  }
+  agree(error, false);
+  auto mine = std::make_shared<RowsToWrite>();
+  mine->offset = rows.offset;
+  for (const auto& [species, p] : s.particles)
+    for_each_particle_dataset(p, dimension_, [&](const std::string& record, const char* component, const auto& v,
+                                                 const std::string&) {
+      mine->datasets.emplace_back(base + "/particles/" + species + "/" + record +
+                                      (component ? std::string("/") + component : std::string()),
+                                  v);
+    });
+  Op layout;
+  if (leads()) {
+    Snapshot outline = s;  // what process 0 lays out: its rows' values are not needed for that
+    for (auto& [species, p] : outline.particles) p = outline_of(p);
+    layout = [outline, base, dimension = dimension_, total = rows.total](h5::File& f) {
+      write_snapshot_into(f, outline, base, dimension, total);
+    };
+  }
+  apply_shared(std::move(layout), std::move(mine));
+  last_step_ = s.step;
+}
+
+void CheckpointWriter::write_state(const std::string& solver, const SolverState& st, const SolverState& per_particle,
+                                   const Rows& rows) {
+  for (const auto& [k, v] : per_particle.reals)
+    if (st.reals.count(k)) throw RunError(target().string() + ": /state/" + solver + "/reals/" + k + " given twice (a bug)");
+  for (const auto& [k, v] : per_particle.integers)
+    if (st.integers.count(k))
+      throw RunError(target().string() + ": /state/" + solver + "/integers/" + k + " given twice (a bug)");
+  if (comm_.alone()) {
+    SolverState all = st;
+    all.reals.insert(per_particle.reals.begin(), per_particle.reals.end());
+    all.integers.insert(per_particle.integers.begin(), per_particle.integers.end());
+    write_state(solver, all);
+    return;
+  }
+  const std::string base = "/state/" + solver;
+  std::string error;
+  try {
+    for (const auto& [k, v] : per_particle.reals) require_finite(v, target().string() + ": " + base + "/reals/" + k + ": ");
+    if (leads())
+      for (const auto& [k, v] : st.reals) require_finite(v, target().string() + ": " + base + "/reals/" + k + ": ");
+  } catch (const RunError& e) {
+    error = e.what();
+  }
+  agree(error, false);
+  auto mine = std::make_shared<RowsToWrite>();
+  mine->offset = rows.offset;
+  ReservedArrays reserved;
+  reserved.total = rows.total;
+  for (const auto& [k, v] : per_particle.reals) {
+    mine->datasets.emplace_back(base + "/reals/" + k, v);
+    reserved.reals.push_back(k);
+  }
+  for (const auto& [k, v] : per_particle.integers) {
+    mine->datasets.emplace_back(base + "/integers/" + k, v);
+    reserved.integers.push_back(k);
+  }
+  Op layout;
+  if (leads()) layout = [st, base, reserved](h5::File& f) { write_state_into(f, st, base, reserved); };
+  apply_shared(std::move(layout), std::move(mine));
 }
 
 void CheckpointWriter::write_header(const Header& h) {
@@ -380,7 +602,8 @@ void CheckpointWriter::write_header(const Header& h) {
 }
 
 void CheckpointWriter::write_mesh(const mesh::TetMesh& m) {
-  m.validate(output_.target().string() + ": mesh");
+  if (!leads()) return;
+  m.validate(target().string() + ": mesh");
   std::vector<double> xyz;
   xyz.reserve(3 * m.nodes.size());
   for (const auto& p : m.nodes) { xyz.push_back(p.x()); xyz.push_back(p.y()); xyz.push_back(p.z()); }
@@ -407,14 +630,13 @@ void CheckpointWriter::write_mesh(const mesh::TetMesh& m) {
   });
 }
 
-void CheckpointWriter::write_snapshot(const Snapshot& s) {
+void CheckpointWriter::check_snapshot(const Snapshot& s) const {
   // Everything that can refuse the snapshot does so before anything is written: a failure
   // inside apply() is one of writing.
-  const std::string base = step_path(s.step);
-  const std::string where = target().string() + ": " + base;
+  const std::string where = target().string() + ": " + step_path(s.step);
   auto check_fields = [&](const std::map<std::string, Field>& fields, const char* kind, const char* count_path) {
     if (fields.empty()) return;
-    if (!file_->exists(count_path))
+    if (!file_ || !file_->exists(count_path))
       throw RunError(where + ": " + std::string(kind) + " fields need the mesh written first");
     const auto count = file_->shape_of(count_path)[0];
     for (const auto& [name, field] : fields) {
@@ -427,32 +649,14 @@ void CheckpointWriter::write_snapshot(const Snapshot& s) {
   };
   check_fields(s.nodal, "nodal", "/mesh/nodes");
   check_fields(s.element, "element", "/mesh/tetrahedra");
-  for (const auto& [species, p] : s.particles) {
-    const std::string w = where + "/particles/" + species + ": ";
-    p.validate(w);
-    for (const auto* v : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.mass, &p.density, &p.enthalpy, &p.temperature,
-                          &p.smoothing_length})
-      require_finite(*v, w);
-    for (const auto& [name, e] : p.extra) require_finite(e.values, w + name + ": ");
-  }
-  apply([s, base, dimension = dimension_](h5::File& f) {
-    f.remove(base);
-    f.ensure_group(base);
-    f.set_attr(base, "time", s.time);
-    f.set_attr(base, "dt", s.dt);
-    f.set_attr(base, "timeUnitSI", 1.0);
-    auto write_fields = [&](const std::map<std::string, Field>& fields, const char* kind, const char* count_path) {
-      if (fields.empty()) return;
-      const auto count = f.shape_of(count_path)[0];
-      for (const auto& [name, field] : fields) {
-        h5::Shape shape{count};
-        if (field.components > 1) shape.push_back(field.components);
-        f.write(base + "/mesh/" + kind + "/" + name, field.values, shape, field.unit);
-      }
-    };
-    write_fields(s.nodal, "nodal", "/mesh/nodes");
-    write_fields(s.element, "element", "/mesh/tetrahedra");
-    for (const auto& [species, p] : s.particles) write_particles(f, base + "/particles/" + species, p, dimension);
+  for (const auto& [species, p] : s.particles) check_particles(p, where + "/particles/" + species + ": ");
+}
+
+void CheckpointWriter::write_snapshot(const Snapshot& s) {
+  if (!leads()) return;
+  check_snapshot(s);
+  apply([s, base = step_path(s.step), dimension = dimension_](h5::File& f) {
+    write_snapshot_into(f, s, base, dimension, std::nullopt);
   });
   last_step_ = s.step;
 }
@@ -492,33 +696,7 @@ void CheckpointWriter::write_series(const std::string& name, const Series& s) {
 void CheckpointWriter::write_state(const std::string& solver, const SolverState& st) {
   const std::string base = "/state/" + solver;
   for (const auto& [k, v] : st.reals) require_finite(v, target().string() + ": " + base + "/reals/" + k + ": ");
-  apply([st, base](h5::File& f) {
-    // The same arrays as the last state's, of the same lengths (a stage's state with each
-    // snapshot): written in place, so that the file does not grow by a state per snapshot.
-    auto keys = [](const auto& m) {
-      std::vector<std::string> k;
-      for (const auto& [name, v] : m) k.push_back(name);
-      return k;
-    };
-    if (f.is_group(base) && f.children(base + "/reals") == keys(st.reals) &&
-        f.children(base + "/integers") == keys(st.integers) && f.children(base + "/text") == keys(st.text)) {
-      bool in_place = true;
-      for (const auto& [k, v] : st.reals) in_place = in_place && f.overwrite(base + "/reals/" + k, v);
-      for (const auto& [k, v] : st.integers) in_place = in_place && f.overwrite(base + "/integers/" + k, v);
-      if (in_place) {
-        for (const auto& [k, v] : st.text) f.write_strings(base + "/text/" + k, {v});
-        return;
-      }
-    }
-    f.remove(base);
-    f.ensure_group(base + "/reals");
-    f.ensure_group(base + "/integers");
-    f.ensure_group(base + "/text");
-    for (const auto& [k, v] : st.reals) f.write(base + "/reals/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
-    for (const auto& [k, v] : st.integers)
-      f.write(base + "/integers/" + k, v, {static_cast<std::int64_t>(v.size())}, "");
-    for (const auto& [k, v] : st.text) f.write_strings(base + "/text/" + k, {v});
-  });
+  apply([st, base](h5::File& f) { write_state_into(f, st, base, {}); });
 }
 
 void CheckpointWriter::remove(const std::string& object) {
@@ -531,46 +709,66 @@ void CheckpointWriter::set_status(const std::string& status) {
 
 void CheckpointWriter::flush() {
   if (!failed_.empty()) throw RunError(failed_);
-  const fs::path tmp = output_.temporary(), partial = partial_path(target());
-  try {
-    file_->flush();
-    file_->close();
-    file_.reset();
-    unlock_temporary();  // from here its name is the .partial's, which readers may open
-    killpoint("flush: closed");
-    bool swapped = false;
-    if (has_partial_) {
-      // The two names swap in one rename: the .partial is this file from then on.
-      swapped = ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, partial.c_str(), RENAME_EXCHANGE) == 0;
-      if (!swapped && errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP) throw RunError("rename");
+  const fs::path tmp = temporary_, partial = partial_path(target());
+  bool swapped = false;  // else the .partial is a copy of this file: the older one has nothing to catch up
+  std::string error;
+  if (leads()) {
+    try {
+      file_->flush();
+      file_->close();
+      file_.reset();
+      unlock_temporary();  // from here its name is the .partial's, which readers may open
+      killpoint("flush: closed");
+      if (has_partial_) {
+        // The two names swap in one rename: the .partial is this file from then on.
+        swapped = ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, partial.c_str(), RENAME_EXCHANGE) == 0;
+        if (!swapped && errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP) throw RunError("rename");
+      }
+      if (!swapped) {  // the first flush, or a file system without RENAME_EXCHANGE: a copy
+        std::error_code ec;
+        fs::rename(tmp, partial, ec);
+        if (ec) throw RunError("rename");
+        killpoint("flush: renamed");
+        fs::copy_file(partial, tmp, fs::copy_options::overwrite_existing, ec);
+        if (ec) throw RunError("copy");
+      }
+      killpoint("flush: swapped");
+      partial_last_step_ = last_step_;
+      file_ = std::make_unique<h5::File>(h5::File::open_rw(tmp, false));
+      lock_temporary();
+    } catch (const std::exception&) {  // InputError, RunError, filesystem_error: the .partial is as it was
+      error = failure();
     }
-    if (!swapped) {  // the first flush, or a file system without RENAME_EXCHANGE: a copy
-      std::error_code ec;
-      fs::rename(tmp, partial, ec);
-      if (ec) throw RunError("rename");
-      killpoint("flush: renamed");
-      fs::copy_file(partial, tmp, fs::copy_options::overwrite_existing, ec);
-      if (ec) throw RunError("copy");
-      since_flush_.clear();
-    }
-    killpoint("flush: swapped");
-    has_partial_ = true;
-    partial_last_step_ = last_step_;
-    file_ = std::make_unique<h5::File>(h5::File::open_rw(tmp, false));
-    lock_temporary();
-    // The older file catches up (the .partial is not touched again before the next flush).
-    for (const Op& op : since_flush_) op(*file_);
-    since_flush_.clear();
-    killpoint("flush: caught up");
-  } catch (const std::exception&) {  // InputError, RunError, filesystem_error: the .partial is as it was
-    fail();
   }
+  agree(error, true);
+  if (!comm_.alone()) swapped = comm_.broadcast(std::vector<char>{char(swapped ? 1 : 0)})[0] != 0;
+  has_partial_ = true;
+  if (!swapped) since_flush_.clear();
+  // The older file catches up (the .partial is not touched again before the next flush): process
+  // 0's writes, and every process's rows of them.
+  for (const Pending& p : since_flush_) {
+    if (leads() && p.op) {
+      try {
+        p.op(*file_);
+      } catch (const std::exception&) {
+        error = failure();
+      }
+    }
+    if (p.rows) {
+      agree(error, true);
+      write_rows(*p.rows);
+    }
+  }
+  agree(error, true);
+  since_flush_.clear();
+  if (leads()) killpoint("flush: caught up");
 }
 
 void CheckpointWriter::commit() {
   if (!failed_.empty()) throw RunError(failed_);
+  if (!leads()) return;  // process 0's
   if (file_->attr_string("/", "status") == "incomplete") set_status("complete");
-  const std::string xmf = xdmf_for(*file_, output_.target().filename().string());
+  const std::string xmf = xdmf_for(*file_, target().filename().string());
   try {
     file_->flush();
     file_->close();
@@ -578,11 +776,11 @@ void CheckpointWriter::commit() {
     fail();
   }
   unlock_temporary();  // the file becomes the target, which readers open with libhdf5's flock
-  output_.commit();
+  output_->commit();
   // The .partial (this run's, or the one it resumed, or a stale one) is superseded.
   std::error_code ec;
   fs::remove(partial_path(target()), ec);
-  write_text_atomically(fs::path(output_.target().string() + ".xmf"), xmf);
+  write_text_atomically(fs::path(target().string() + ".xmf"), xmf);
 }
 
 // ---------------------------------------------------------------- reader

@@ -26,11 +26,13 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "core/atomic_output.hpp"
 #include "io/h5.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "parallel/communicator.hpp"
 #include "particles/particle_set.hpp"
 
 namespace solidus::io {
@@ -93,6 +95,13 @@ struct SolverState {
   std::map<std::string, std::string> text;
 };
 
+// The rows of a snapshot's particles and of a state's per-particle arrays that one process of a
+// run holds when several write one checkpoint (solidus-sph under mpirun): [offset, offset + its
+// count) of `total`, in id order.
+struct Rows {
+  std::int64_t offset = 0, total = 0;
+};
+
 // Writes a checkpoint to a temporary file beside `target`, ".<name>.tmp"; nothing appears at
 // `target` until commit(). Destroying an uncommitted writer removes the temporary file.
 //
@@ -131,27 +140,73 @@ class CheckpointWriter {
   // Writes the XDMF, closes, fsyncs and renames both files into place; removes the .partial.
   void commit();
 
+  // ---- Several processes, one file (solidus-sph under mpirun, the MPI build). Process 0's
+  // writer lays the file out as on one process, with each per-particle dataset at its full
+  // length; then every process writes its own rows into it, at once, through parallel HDF5
+  // (MPI-IO, h5::SharedFile). The file is the one a process alone writes, byte for byte in its
+  // data, so every later stage reads it unchanged.
+  //
+  // Makes this writer process 0's of `comm`: from here the two calls below and flush() are
+  // collective (each process of `comm` makes them, in the same order); the others are process
+  // 0's alone.
+  void share_with(const parallel::Communicator& comm);
+  // The writer of a process other than 0 of `comm`, for the file process 0's writer of `target`
+  // writes: it makes the collective calls; every other call does nothing.
+  static std::unique_ptr<CheckpointWriter> follower(const std::filesystem::path& target,
+                                                    const parallel::Communicator& comm);
+  // `s`'s particles (every species) are this process's `rows` of the snapshot's; the rest of `s`
+  // is process 0's. RunError on every process when one refuses its rows or a write fails.
+  void write_snapshot(const Snapshot& s, const Rows& rows);
+  // `per_particle`'s arrays are this process's `rows` of the state's (names apart from
+  // `state`'s, whose arrays are process 0's).
+  void write_state(const std::string& solver, const SolverState& state, const SolverState& per_particle,
+                   const Rows& rows);
+
   // Direct access for what the writer has no call for (solidus-mesh's quality attributes):
   // only before the first flush(), as what is written through it is not carried to the
   // .partial's copy.
   h5::File& file();
-  const std::filesystem::path& target() const { return output_.target(); }
+  const std::filesystem::path& target() const { return target_; }
 
  private:
   using Op = std::function<void(h5::File&)>;
+  // One process's rows of the datasets an Op reserved (by path), for h5::SharedFile.
+  using RowValues = std::variant<std::vector<double>, std::vector<std::int64_t>, std::vector<std::int8_t>,
+                                 std::vector<std::uint64_t>>;
+  struct RowsToWrite {
+    std::int64_t offset = 0;
+    std::vector<std::pair<std::string, RowValues>> datasets;
+  };
+  struct Pending {  // a write since the last flush: process 0's op, then every process's rows
+    Op op;
+    std::shared_ptr<const RowsToWrite> rows;
+  };
   CheckpointWriter(AtomicOutput output, std::unique_ptr<h5::File> file);
+  CheckpointWriter(const std::filesystem::path& target, const parallel::Communicator& comm);  // follower()
+  bool leads() const { return output_.has_value(); }  // process 0's writer (or the only one)
+  // Collective: process 0 applies `layout` (which reserves the datasets of `rows`), then every
+  // process writes its rows into the temporary file.
+  void apply_shared(Op layout, std::shared_ptr<const RowsToWrite> rows);
+  void write_rows(const RowsToWrite& rows);
+  // Collective: an error one process met (its message) becomes every process's RunError.
+  // `sticky`: the error is a failed write, which every later call repeats (fail()).
+  void agree(const std::string& error, bool sticky);
+  void check_snapshot(const Snapshot& s) const;
   static AtomicOutput claim(const std::filesystem::path& target, bool resuming_its_partial);
   void write_header(const Header& header);
   // Runs `op` on the temporary file and, once there is a .partial, keeps it for the copy.
   void apply(Op op);
   [[noreturn]] void fail();
+  std::string failure();  // fail()'s message, from here every call's
   void lock_temporary();
   void unlock_temporary();
-  AtomicOutput output_;
-  std::unique_ptr<h5::File> file_;
+  std::optional<AtomicOutput> output_;  // none on a follower
+  std::filesystem::path target_, temporary_;
+  parallel::Communicator comm_;  // this process alone, unless share_with() or follower()
+  std::unique_ptr<h5::File> file_;  // process 0's view of the temporary file (none on a follower)
   int dimension_ = 3;
   bool has_partial_ = false;
-  std::vector<Op> since_flush_;        // applied to the temporary file since the last flush
+  std::vector<Pending> since_flush_;   // applied to the temporary file since the last flush
   std::int64_t last_step_ = -1;        // of the last snapshot written
   std::int64_t partial_last_step_ = -1;  // ... and the last one the .partial holds
   std::string failed_;                 // once a write failed: the message every call throws

@@ -276,18 +276,46 @@ void File::write(const std::string& p, const std::vector<std::int32_t>& d, const
 void File::write(const std::string& p, const std::vector<std::int8_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
 void File::write(const std::string& p, const std::vector<std::uint64_t>& d, const Shape& s, const std::string& u) { write_impl(*this, p, d, s, u); }
 
-namespace {
 template <class T>
-bool overwrite_impl(File& f, const std::string& path, const std::vector<T>& data) {
-  if (!f.exists(path) || f.is_group(path)) return false;
+void File::reserve(const std::string& path, const Shape& shape, const std::string& unit) {
+  ensure_group(parent_of(path));
+  remove(path);
+  Handle space = dataspace_for(shape);
+  Handle dcpl = dataset_creation_plist();
+  // Allocated at creation (contiguous, unfilled): the processes then write into it without
+  // a change of metadata. Its values are all written before the file is read.
+  H5Pset_alloc_time(dcpl.get(), H5D_ALLOC_TIME_EARLY);
+  H5Pset_fill_time(dcpl.get(), H5D_FILL_TIME_NEVER);
+  Handle ds(H5Dcreate2(id(), path.c_str(), native_type<T>(), space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
+  if (!ds.valid()) throw RunError(where(path) + "cannot create dataset");
+  ds.reset();
+  set_attr(path, "unit", unit);
+}
+template void File::reserve<double>(const std::string&, const Shape&, const std::string&);
+template void File::reserve<std::int64_t>(const std::string&, const Shape&, const std::string&);
+template void File::reserve<std::int8_t>(const std::string&, const Shape&, const std::string&);
+template void File::reserve<std::uint64_t>(const std::string&, const Shape&, const std::string&);
+
+namespace {
+// The 1-D dataset `path` of `length` elements of T, or an invalid handle.
+template <class T>
+Handle array_of(const File& f, const std::string& path, std::size_t length) {
+  if (!f.exists(path) || f.is_group(path)) return Handle();
   Handle ds(H5Dopen2(f.id(), path.c_str(), H5P_DEFAULT));
-  if (!ds.valid()) return false;
+  if (!ds.valid()) return Handle();
   Handle space(H5Dget_space(ds.get()));
   Handle type(H5Dget_type(ds.get()));
   hsize_t dims[1] = {0};
   if (H5Sget_simple_extent_ndims(space.get()) != 1 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 1 ||
-      dims[0] != data.size() || H5Tequal(type.get(), native_type<T>()) <= 0)
-    return false;
+      dims[0] != length || H5Tequal(type.get(), native_type<T>()) <= 0)
+    return Handle();
+  return ds;
+}
+
+template <class T>
+bool overwrite_impl(File& f, const std::string& path, const std::vector<T>& data) {
+  const Handle ds = array_of<T>(f, path, data.size());
+  if (!ds.valid()) return false;
   if (!data.empty() && H5Dwrite(ds.get(), native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
     throw RunError(f.where(path) + "cannot write dataset");
   return true;
@@ -295,6 +323,12 @@ bool overwrite_impl(File& f, const std::string& path, const std::vector<T>& data
 }  // namespace
 
 bool File::overwrite(const std::string& p, const std::vector<double>& d) { return overwrite_impl(*this, p, d); }
+template <class T>
+bool File::holds_array(const std::string& path, std::int64_t length) const {
+  return length >= 0 && array_of<T>(*this, path, std::size_t(length)).valid();
+}
+template bool File::holds_array<double>(const std::string&, std::int64_t) const;
+template bool File::holds_array<std::int64_t>(const std::string&, std::int64_t) const;
 bool File::overwrite(const std::string& p, const std::vector<std::int64_t>& d) { return overwrite_impl(*this, p, d); }
 
 void File::write_growing(const std::string& path, const std::vector<double>& data, std::size_t kept,
@@ -558,5 +592,85 @@ std::vector<std::string> File::attr_strings(const std::string& object, const std
   }
   return out;
 }
+
+
+
+// ---------------------------------------------------------------- SharedFile
+
+#ifdef H5_HAVE_PARALLEL
+bool SharedFile::available() { return true; }
+
+SharedFile::SharedFile(const fs::path& path) : path_(path) {
+  silence_hdf5_errors();
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_fapl_mpio(fapl.get(), MPI_COMM_WORLD, MPI_INFO_NULL);
+  H5Pset_file_locking(fapl.get(), 0, 1);  // as File::open_rw(path, false): the writer locks its files itself
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get());
+  if (id < 0) throw RunError(path.string() + ": cannot open HDF5 file on every process (MPI-IO)");
+  handle_ = Handle(id);
+}
+
+template <class T>
+void SharedFile::write_rows(const std::string& path, const std::vector<T>& rows, std::int64_t first_row) {
+  const std::string where = path_.string() + ": " + path + ": ";
+  Handle ds(H5Dopen2(handle_.get(), path.c_str(), H5P_DEFAULT));
+  if (!ds.valid()) throw RunError(where + "no such dataset to write rows into");
+  Handle file_space(H5Dget_space(ds.get()));
+  const int rank = H5Sget_simple_extent_ndims(file_space.get());
+  std::vector<hsize_t> dims(std::size_t(rank > 0 ? rank : 0));
+  if (rank < 1 || H5Sget_simple_extent_dims(file_space.get(), dims.data(), nullptr) != rank)
+    throw RunError(where + "not an array of rows");
+  hsize_t width = 1;
+  for (int d = 1; d < rank; ++d) width *= dims[std::size_t(d)];
+  const hsize_t count = width ? rows.size() / width : 0;
+  if (count * width != rows.size() || first_row < 0 || hsize_t(first_row) + count > dims[0])
+    throw RunError(where + "internal error: " + std::to_string(rows.size()) + " values at row " +
+                   std::to_string(first_row) + " do not fit " + std::to_string(dims[0]) + " rows of " +
+                   std::to_string(width));
+  std::vector<hsize_t> start(dims.size(), 0), extent = dims;
+  start[0] = hsize_t(first_row);
+  extent[0] = count;
+  Handle memory(H5Screate_simple(rank, extent.data(), nullptr));
+  if (count == 0) {  // a process without rows still takes part in the collective write
+    H5Sselect_none(file_space.get());
+    H5Sselect_none(memory.get());
+  } else {
+    H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
+  }
+  Handle transfer(H5Pcreate(H5P_DATASET_XFER));
+  H5Pset_dxpl_mpio(transfer.get(), H5FD_MPIO_COLLECTIVE);
+  if (H5Dwrite(ds.get(), native_type<T>(), memory.get(), file_space.get(), transfer.get(), rows.data()) < 0)
+    throw RunError(where + "cannot write this process's rows (disk full or file-size limit?)");
+}
+
+void SharedFile::close() {
+  if (!handle_.valid()) return;
+  if (H5Fclose(handle_.release()) < 0)
+    throw RunError(path_.string() + ": cannot write HDF5 file (disk full or file-size limit?)");
+}
+#else
+bool SharedFile::available() { return false; }
+
+SharedFile::SharedFile(const fs::path& path) : path_(path) {
+  throw RunError(path.string() + ": writing from several processes needs the MPI build (parallel HDF5)");
+}
+
+template <class T>
+void SharedFile::write_rows(const std::string&, const std::vector<T>&, std::int64_t) {}
+
+void SharedFile::close() {}
+#endif
+
+SharedFile::~SharedFile() {
+  try {
+    close();
+  } catch (const std::exception&) {
+  }
+}
+
+template void SharedFile::write_rows<double>(const std::string&, const std::vector<double>&, std::int64_t);
+template void SharedFile::write_rows<std::int64_t>(const std::string&, const std::vector<std::int64_t>&, std::int64_t);
+template void SharedFile::write_rows<std::int8_t>(const std::string&, const std::vector<std::int8_t>&, std::int64_t);
+template void SharedFile::write_rows<std::uint64_t>(const std::string&, const std::vector<std::uint64_t>&, std::int64_t);
 
 }  // namespace solidus::h5

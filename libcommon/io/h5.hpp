@@ -81,9 +81,16 @@ class File {
   void write(const std::string& path, const std::vector<std::uint64_t>& data, const Shape& shape,
              const std::string& unit = "1");
   void write_strings(const std::string& path, const std::vector<std::string>& data);
+  // A dataset of `shape` whose data come later, by rows, from every process of a run
+  // (SharedFile::write_rows): its storage is allocated now, in one piece (T as for write()).
+  template <class T>
+  void reserve(const std::string& path, const Shape& shape, const std::string& unit = "1");
   // Writes `data` over an existing 1-D dataset of its length and type, in place; false (nothing
   // written) when there is none such.
   bool overwrite(const std::string& path, const std::vector<double>& data);
+  // True where `path` is a 1-D dataset of `length` elements of T (what overwrite() would take).
+  template <class T>
+  bool holds_array(const std::string& path, std::int64_t length) const;
   bool overwrite(const std::string& path, const std::vector<std::int64_t>& data);
   // A 1-D column that grows (a series): chunked, extendible. When `path` is such a dataset of
   // exactly `kept` rows, those are taken to be data[0, kept) and only the rest is written;
@@ -126,6 +133,32 @@ class File {
 
  private:
   File(Handle h, std::filesystem::path p) : handle_(std::move(h)), path_(std::move(p)) {}
+  Handle handle_;
+  std::filesystem::path path_;
+};
+
+// A file that every process of an MPI run has open at once (parallel HDF5 over MPI-IO, in the
+// MPI build): each writes its own rows of datasets that exist at their full length, reserved
+// by File::reserve while one process had the file open alone. Only raw data is written through
+// it, never metadata (libhdf5 wants every change of metadata collective and identical). Every
+// call is collective: each process of MPI_COMM_WORLD makes it, in the same order.
+class SharedFile {
+ public:
+  // True where libhdf5 is the parallel one (the MPI build).
+  static bool available();
+  // Opens an existing file read-write on every process; RunError where it cannot.
+  explicit SharedFile(const std::filesystem::path& path);
+  SharedFile(const SharedFile&) = delete;
+  SharedFile& operator=(const SharedFile&) = delete;
+  ~SharedFile();
+  // `rows` (row-major, whole rows of the dataset) are its rows [first_row, first_row + count)
+  // (a process may hold none). T as for File::write.
+  template <class T>
+  void write_rows(const std::string& path, const std::vector<T>& rows, std::int64_t first_row);
+  // RunError when what was written cannot reach the file.
+  void close();
+
+ private:
   Handle handle_;
   std::filesystem::path path_;
 };

@@ -1,6 +1,6 @@
 # solidus_parallel: the processes of a run (communicator.hpp). The MPI build (SOLIDUS_MPI) compiles
-# this one source against Open MPI and nothing else differs, so the two builds share every other
-# object (pipelines/build.sh builds both through ccache).
+# this source against Open MPI (and the checkpoint code against parallel HDF5, CMakeLists.txt at
+# the top); pipelines/build.sh builds both through ccache, which shares every other object.
 add_library(solidus_parallel STATIC communicator.cpp)
 target_include_directories(solidus_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 if(SOLIDUS_MPI)

@@ -201,41 +201,6 @@ std::vector<std::vector<char>> Communicator::exchange(const std::vector<std::vec
   return received;
 }
 
-std::vector<std::vector<char>> Communicator::gather(const std::vector<char>& mine, int root) const {
-  std::vector<std::vector<char>> out;
-  if (size_ == 1 || !world_) {
-    out.push_back(mine);
-    return out;
-  }
-#ifdef SOLIDUS_WITH_MPI
-  long long count = (long long)mine.size();
-  std::vector<long long> counts(static_cast<std::size_t>(size_));
-  check(MPI_Gather(&count, 1, MPI_LONG_LONG, counts.data(), 1, MPI_LONG_LONG, root, MPI_COMM_WORLD), "gather counts");
-  if (rank_ == root) {
-    out.resize(std::size_t(size_));
-    std::vector<MPI_Request> requests;
-    for (int q = 0; q < size_; ++q) {
-      if (q == root) {
-        out[std::size_t(q)] = mine;
-        continue;
-      }
-      out[std::size_t(q)].resize(std::size_t(counts[std::size_t(q)]));
-      if (counts[std::size_t(q)] == 0) continue;
-      requests.emplace_back();
-      check(MPI_Irecv(out[std::size_t(q)].data(), int(counts[std::size_t(q)]), MPI_BYTE, q, 8, MPI_COMM_WORLD,
-                      &requests.back()),
-            "gather");
-    }
-    check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "gather");
-  } else if (count > 0) {
-    check(MPI_Send(mine.data(), int(count), MPI_BYTE, root, 8, MPI_COMM_WORLD), "gather");
-  }
-#else
-  (void)root;
-#endif
-  return out;
-}
-
 std::vector<char> Communicator::broadcast(std::vector<char> bytes, int root) const {
 #ifdef SOLIDUS_WITH_MPI
   if (world_ && size_ > 1) {

@@ -3,7 +3,7 @@
 /// MPI build (CMake option SOLIDUS_MPI), one process without it. Everything the SPH solver needs
 /// of the others is here, so that the physics never calls MPI itself: reductions (min, max, any,
 /// integer sums and order-independent real sums), the gather of the occupied cell planes, and
-/// the exchange of packed particles (migration, halo, the gather for output).
+/// the exchange of packed particles (migration, halo, the blocks of ids for output).
 ///
 /// Every call is collective: each process of the communicator makes it, in the same order.
 /// A default-constructed Communicator is one process (the tests, the hybrid stage, the serial
@@ -60,8 +60,6 @@ class Communicator {
   /// send[q]: the bytes for process q (send[rank()] too). Returns what each process sent here,
   /// by sender.
   std::vector<std::vector<char>> exchange(const std::vector<std::vector<char>>& send) const;
-  /// Every process's bytes, by rank, on `root` (empty elsewhere).
-  std::vector<std::vector<char>> gather(const std::vector<char>& mine, int root = 0) const;
   /// root's bytes on every process.
   std::vector<char> broadcast(std::vector<char> bytes, int root = 0) const;
 

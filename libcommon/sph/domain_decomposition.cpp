@@ -6,6 +6,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "core/error.hpp"
+
 namespace solidus::sph {
 
 namespace {
@@ -203,17 +205,28 @@ std::size_t BoxDecomposition::attach_halo(ParticleArrays& p) {
   return p.size() - owned;
 }
 
-ParticleArrays BoxDecomposition::gather(const ParticleArrays& owned) const {
-  std::vector<std::uint32_t> all(owned.size());
-  std::iota(all.begin(), all.end(), 0u);
-  std::vector<char> mine;
-  pack_particles(owned, all, mine);
-  const auto parts = comm_.gather(mine, 0);
-  ParticleArrays out;
-  for (const auto& part : parts) unpack_particles(out, part);
-  if (!out.size()) return out;
-  out.permute(id_order(out));
-  return out;
+ParticleArrays BoxDecomposition::in_id_blocks(const ParticleArrays& owned, std::int64_t total) const {
+  const int size = comm_.size(), me = comm_.rank();
+  std::vector<std::vector<std::uint32_t>> going(static_cast<std::size_t>(size));
+  for (std::uint32_t i = 0; i < owned.size(); ++i) {
+    const std::int64_t id = owned.id[i] < std::uint64_t(total) ? std::int64_t(owned.id[i]) : total - 1;
+    int q = total ? int(id * size / total) : 0;  // then the block that holds it
+    while (q + 1 < size && first_id(total, q + 1, size) <= id) ++q;
+    while (q > 0 && first_id(total, q, size) > id) --q;
+    going[std::size_t(q)].push_back(i);
+  }
+  std::vector<std::vector<char>> send(static_cast<std::size_t>(size));
+  for (int q = 0; q < size; ++q) pack_particles(owned, going[std::size_t(q)], send[std::size_t(q)]);
+  ParticleArrays block;
+  for (const auto& part : comm_.exchange(send)) unpack_particles(block, part);
+  block.permute(id_order(block));
+  const std::int64_t first = first_id(total, me, size), count = first_id(total, me + 1, size) - first;
+  bool whole = std::int64_t(block.size()) == count;
+  for (std::size_t k = 0; whole && k < block.size(); ++k) whole = block.id[k] == std::uint64_t(first + std::int64_t(k));
+  if (comm_.any(!whole))
+    throw RunError("the particles' ids are not each of 0 .. " + std::to_string(total - 1) +
+                   " once (a particle lost or counted twice)");
+  return block;
 }
 
 }  // namespace solidus::sph

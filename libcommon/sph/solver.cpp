@@ -259,11 +259,17 @@ std::optional<BlowUp> FlowSolver::agree(std::optional<BlowUp> local) const {
   return BlowUp{std::string(bytes.begin(), cut), std::string(cut == bytes.end() ? cut : cut + 1, bytes.end())};
 }
 
-ParticleArrays FlowSolver::gathered_particles() const {
-  if (boxes_) return boxes_->gather(p_);
-  ParticleArrays all = p_;
-  all.permute(id_order(all));
-  return all;
+FlowSolver::IdBlock FlowSolver::particles_in_id_blocks() const {
+  IdBlock b;
+  b.total = std::int64_t(total_);
+  if (boxes_) {
+    b.particles = boxes_->in_id_blocks(p_, b.total);
+    b.first_id = first_id(b.total, s_.comm.rank(), s_.comm.size());
+    return b;
+  }
+  b.particles = p_;
+  b.particles.permute(id_order(b.particles));
+  return b;
 }
 
 void FlowSolver::size_scratch() {

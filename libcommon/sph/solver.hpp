@@ -111,7 +111,7 @@ struct SolverSettings {
   RestSettings rest;
   // The processes that share the particles (domain_decomposition.hpp); one by default. With more,
   // each holds the particles of its box, and every member below that reads the whole state
-  // (summaries, probes, gathered_particles, check) is collective.
+  // (summaries, probes, particles_in_id_blocks, check) is collective.
   parallel::Communicator comm;
 };
 
@@ -164,8 +164,13 @@ class FlowSolver {
 
   /// This process's particles (all of them on one process), in memory order.
   const ParticleArrays& particles() const { return p_; }
-  /// Every particle, in id order, on process 0 (empty on the others); collective.
-  ParticleArrays gathered_particles() const;
+  /// This process's block of consecutive ids of every particle (BoxDecomposition::in_id_blocks;
+  /// all of them on one process), in id order; collective.
+  struct IdBlock {
+    ParticleArrays particles;
+    std::int64_t first_id = 0, total = 0;
+  };
+  IdBlock particles_in_id_blocks() const;
   std::size_t particle_count() const { return total_; }  // over every process
   /// The decomposition over processes (null on one).
   const BoxDecomposition* decomposition() const { return boxes_ ? &*boxes_ : nullptr; }

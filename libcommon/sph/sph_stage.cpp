@@ -63,11 +63,14 @@ std::vector<double> run_row(const FlowSolver& solver, const StepReport& r, std::
   return row;
 }
 
-io::SolverState flow_solver_state(const FlowSolver& solver) { return flow_solver_state(solver, solver.gathered_particles()); }
+io::SolverState flow_solver_state(const FlowSolver& solver) {
+  io::SolverState st = solver_history_state(solver);
+  save_state(solver.particles_in_id_blocks().particles, st);
+  return st;
+}
 
-io::SolverState flow_solver_state(const FlowSolver& solver, const ParticleArrays& all) {
+io::SolverState solver_history_state(const FlowSolver& solver) {
   io::SolverState st;
-  save_state(all, st);
   const SolverHistory& h = solver.history();
   st.reals["time"] = {h.time};
   st.integers["step"] = {h.step};
@@ -202,6 +205,9 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   } else if (writes) {
     writer = std::make_unique<io::CheckpointWriter>(o.output, header);
   }
+  // Every process writes its own particles into the one file (process 0's writer lays it out).
+  if (writes && !comm.alone()) writer->share_with(comm);
+  if (!writes) writer = io::CheckpointWriter::follower(o.output, comm);
   const bool heat = setup.settings.heat.on(), phase = setup.settings.phase.on;
   std::vector<std::array<double, 3>> probes;
   if (!o.probes.empty() && !heat) throw InputError("--probe: reads temperatures, which need --material FILE");
@@ -230,28 +236,33 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
   };
   FlowSolver solver = solver_of();
   const std::string species = setup.species;
+  SphRunSummary sum;
   auto write_snapshot = [&](double dt, bool scheduled) {
+    const auto started = std::chrono::steady_clock::now();
     const auto old = schedule.take_superseded(solver.step());
     schedule.record(solver.step(), solver.time(), scheduled);
-    const ParticleArrays all = solver.gathered_particles();  // on process 0
-    if (!writes) return;
-    if (old) writer->remove("/data/" + std::to_string(*old));
+    // This process's block of the particles in id order: its rows of the snapshot and the state.
+    const FlowSolver::IdBlock block = solver.particles_in_id_blocks();
+    const io::Rows rows{block.first_id, block.total};
+    if (old) writer->remove("/data/" + std::to_string(*old));  // process 0's (as every call but the three with rows)
     io::Snapshot snap;
     snap.step = solver.step();
     snap.time = solver.time();
     snap.dt = dt;
-    snap.particles.emplace(species, snapshot_particles(all, solver.settings().terms.h, solver.settings().eos,
-                                                       &solver.settings().phase));
-    writer->write_snapshot(snap);
-    io::SolverState state = flow_solver_state(solver, all);
+    snap.particles.emplace(species, snapshot_particles(block.particles, solver.settings().terms.h,
+                                                       solver.settings().eos, &solver.settings().phase));
+    writer->write_snapshot(snap, rows);
+    io::SolverState state = solver_history_state(solver), particles;
     schedule.save(state);
-    writer->write_state("sph", state);
+    save_state(block.particles, particles);
+    writer->write_state("sph", state, particles, rows);
     writer->write_series("run", series);
     writer->flush();
+    ++sum.snapshots;
+    sum.snapshot_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
   auto add_row = [&](const StepReport& r, std::int64_t pairs) { series.add_row(run_row(solver, r, pairs, probes)); };
 
-  SphRunSummary sum;
   sum.particles = n;
   sum.fluid = std::size_t(comm.sum(std::int64_t(solver.particles().fluid_count())));
   if (o.resume.empty()) {
@@ -321,11 +332,12 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     csv.precision(17);
     csv << "steps,particles,fluid_particles,force_evaluations,pairs,wall_time_s,particle_steps_per_second,"
            "pairs_per_second,mean_neighbours,threads,pair_loop_build,processes,halo_particles_per_process,"
-           "bytes_sent_per_process_step,migrated_particles\n"
+           "bytes_sent_per_process_step,migrated_particles,snapshots,snapshot_write_s\n"
         << sum.steps << ',' << n << ',' << sum.fluid << ',' << sum.force_evaluations << ',' << sum.pairs << ','
         << sum.wall_seconds << ',' << sum.particle_steps_per_second() << ',' << sum.pairs_per_second() << ','
         << sum.mean_neighbours() << ',' << omp_get_max_threads() << ',' << to_string(settings_build) << ','
-        << comm.size() << ',' << halo_per_exchange << ',' << bytes_per_step << ',' << moved[3] << '\n';
+        << comm.size() << ',' << halo_per_exchange << ',' << bytes_per_step << ',' << moved[3] << ',' << sum.snapshots
+        << ',' << sum.snapshot_seconds << '\n';
     write_text_atomically(o.timing, csv.str());
   }
   if (ctx.progress)

@@ -104,7 +104,9 @@ struct SphRunSummary {
   std::size_t particles = 0, fluid = 0;
   std::int64_t pairs = 0;            // neighbour pairs gathered, all force evaluations
   std::int64_t force_evaluations = 0;
-  double wall_seconds = 0.0;         // time stepping only
+  double wall_seconds = 0.0;         // time stepping only (the snapshots on the way included)
+  std::int64_t snapshots = 0;        // written by this run, the first and the last included
+  double snapshot_seconds = 0.0;     // wall time writing them (on process 0: every process's part)
   double mean_neighbours() const {
     return force_evaluations ? double(pairs) / (double(force_evaluations) * double(particles)) : 0.0;
   }
@@ -137,9 +139,9 @@ std::vector<double> run_row(const FlowSolver& solver, const StepReport& r, std::
 
 /// The resume state /state/sph of a solver (particles in id order, its history, the pair
 /// loop's build), and the history back from one (InputError naming `file` if it does not fit).
-io::SolverState flow_solver_state(const FlowSolver& solver);
-/// The same with the particles given (solver.gathered_particles(), gathered once for a snapshot too).
-io::SolverState flow_solver_state(const FlowSolver& solver, const ParticleArrays& all);
+io::SolverState flow_solver_state(const FlowSolver& solver);  // of a solver on one process
+/// The same without the particles (their arrays come from save_state, one block per process).
+io::SolverState solver_history_state(const FlowSolver& solver);
 SolverHistory history_from_state(const io::SolverState& state, const std::filesystem::path& file);
 
 }  // namespace solidus::sph

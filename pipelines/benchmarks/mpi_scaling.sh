@@ -5,6 +5,8 @@
 # runs/benchmarks/mpi_scaling.csv): the tool's --timing figures plus the case and layout.
 #   strong: the 3D dam break (dp 5 mm, 48 148 particles with the walls), 500 steps, as 1x1, 1x2 (threads), 2x1 (processes)
 #   weak:   a tank at rest 0.2 m long per process (dp 5 mm, 16 000 fluid particles and about 29 000 in all per process), 500 steps
+#   snapshots: the strong case with a snapshot every 25 steps (20 more), on 1 and 2 processes: their
+#           cost is the wall time over the strong case's (every process writes its own particles)
 # Processes beyond the cores (4 on this 2-core machine) are run for the communication volume
 # only: their times measure the oversubscription, not the method.
 set -euo pipefail
@@ -32,6 +34,8 @@ run strong 1 1 "${dam[@]}"
 run strong 1 2 "${dam[@]}"
 run strong 2 1 "${dam[@]}"
 run strong 4 1 "${dam[@]}"
+run snapshots 1 1 "${dam[@]}" --snapshot-every 25
+run snapshots 2 1 "${dam[@]}" --snapshot-every 25
 for np in 1 2 4; do
   length=$(awk -v n=$np 'BEGIN { printf "%g", 0.2 * n }')
   run weak "$np" 1 --dimension 3 --dp 0.005 --fluid-block "0 0 0 $length 0.1 0.1" \

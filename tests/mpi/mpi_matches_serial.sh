@@ -45,8 +45,11 @@ tank=(--config "$cases/settling-tank/settling-tank.ini" --material "$cases/settl
 "${mpirun[@]}" -np 2 "$mpi_sph" "${tank[@]}" --output "$work/tank-2.h5"
 same "$work/tank-serial.h5" "$work/tank-2.h5" "settling tank with heat-only stepping at rest on 2 processes"
 # The decomposition did move particles (else the equality would prove nothing).
-migrated=$(tail -1 "$work/dam-2.csv" | awk -F, '{print $NF}')
-halo=$(tail -1 "$work/dam-2.csv" | awk -F, '{print $(NF-2)}')
+column() {  # column FILE NAME: the value of column NAME in the --timing CSV's row
+  awk -F, -v name="$2" 'NR == 1 { for (i = 1; i <= NF; ++i) if ($i == name) c = i } NR == 2 { print $c }' "$1"
+}
+migrated=$(column "$work/dam-2.csv" migrated_particles)
+halo=$(column "$work/dam-2.csv" halo_particles_per_process)
 echo "dam break on 2 processes: $halo halo particles per process, $migrated migrated"
 awk -v m="$migrated" -v h="$halo" 'BEGIN { exit !(m > 0 && h > 0) }' || { echo "FAIL: no halo or no migration on 2 processes"; status=1; }
 # Stopped on 2 processes, resumed on 3.

@@ -15,6 +15,7 @@
 #include <random>
 #include <set>
 
+#include "core/error.hpp"
 #include "parallel/communicator.hpp"
 #include "sph/domain_decomposition.hpp"
 #include "sph/neighbour_search.hpp"
@@ -41,14 +42,16 @@ Box box_of(double x1, double y1) {
   return b;
 }
 
-// Every process's ids, on every process (gathered on 0, then broadcast).
-std::vector<std::uint64_t> all_ids(const BoxDecomposition& d, const ParticleArrays& owned) {
-  const ParticleArrays all = d.gather(owned);
-  std::vector<char> bytes(all.id.size() * sizeof(std::uint64_t));
-  std::memcpy(bytes.data(), all.id.data(), bytes.size());
-  bytes = world().broadcast(bytes, 0);
-  std::vector<std::uint64_t> ids(bytes.size() / sizeof(std::uint64_t));
-  std::memcpy(ids.data(), bytes.data(), bytes.size());
+// Every process's ids, on every process.
+std::vector<std::uint64_t> all_ids(const ParticleArrays& owned) {
+  std::vector<char> mine(owned.id.size() * sizeof(std::uint64_t));
+  std::memcpy(mine.data(), owned.id.data(), mine.size());
+  std::vector<std::uint64_t> ids;
+  for (const auto& part : world().exchange(std::vector<std::vector<char>>(std::size_t(world().size()), mine))) {
+    const std::size_t at = ids.size();
+    ids.resize(at + part.size() / sizeof(std::uint64_t));
+    std::memcpy(ids.data() + at, part.data(), part.size());
+  }
   return ids;
 }
 
@@ -79,7 +82,7 @@ TEST(BoxDecomposition, DistributeAndMigrateKeepEveryParticleOnceOnTheOwnerOfItsC
   if (world().size() == 2) {
     EXPECT_TRUE(d.box(0).hi[0] == d.box(1).lo[0] && d.box(0).hi[1] == s.grid.ny());
   }
-  expect_each_id_once(all_ids(d, p), std::size_t(nx * ny));
+  expect_each_id_once(all_ids(p), std::size_t(nx * ny));
   // Every particle shifted by up to a third of the box along x (as a flow that spreads):
   // most leave their slab, and each must arrive at exactly one new owner.
   std::mt19937_64 rng(7);
@@ -89,7 +92,7 @@ TEST(BoxDecomposition, DistributeAndMigrateKeepEveryParticleOnceOnTheOwnerOfItsC
     p.x[i] = std::clamp(p.x[i] + shift(rng), 0.0, nx * dp - 1e-9);
   }
   d.migrate(p);
-  expect_each_id_once(all_ids(d, p), std::size_t(nx * ny));
+  expect_each_id_once(all_ids(p), std::size_t(nx * ny));
   for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(d.owner_of(d.cell_of(p, i)), world().rank());
   EXPECT_EQ(world().sum(d.traffic().migrated) > 0, world().size() > 1);
 }
@@ -141,7 +144,7 @@ TEST(BoxDecomposition, HaloHoldsEveryParticleWithinReachOfTheOwnedOnesAndNoOther
       }
     // Owned + halo over the processes: each particle owned once.
     p.resize(owned);
-    expect_each_id_once(all_ids(d, p), global.size());
+    expect_each_id_once(all_ids(p), global.size());
   }
 }
 
@@ -154,7 +157,7 @@ TEST(BoxDecomposition, RebalanceSharesTheWorkAndLosesNoParticle) {
   std::vector<std::int64_t> work(s.p.size());
   for (std::size_t i = 0; i < s.p.size(); ++i) work[i] = work_of(s.p.x[i]);
   s.d.rebalance(s.p, work);
-  expect_each_id_once(all_ids(s.d, s.p), std::size_t(nx * ny));
+  expect_each_id_once(all_ids(s.p), std::size_t(nx * ny));
   std::int64_t mine = 0, plane_max = 0;
   for (std::size_t i = 0; i < s.p.size(); ++i) mine += 1 + work_of(s.p.x[i]);
   const std::int64_t total = world().sum(mine);
@@ -169,6 +172,36 @@ TEST(BoxDecomposition, RebalanceSharesTheWorkAndLosesNoParticle) {
   // A cut per level of the bisection (two on three processes), each within the heaviest plane.
   EXPECT_LE(std::abs(double(mine) - double(total) / world().size()), 2.0 * double(plane_max))
       << "process " << world().rank() << " has " << mine << " of " << total;
+}
+
+// The blocks a checkpoint is written in (io::CheckpointWriter's rows): after a migration has
+// mixed the ids over the boxes, each process holds the consecutive ids of its block, in order,
+// and a particle lost or counted twice is refused on every process.
+TEST(BoxDecomposition, IdBlocksHoldEachParticleOnceInIdOrder) {
+  Distributed s(60, 20);
+  for (std::size_t i = 0; i < s.p.size(); ++i) s.p.x[i] = s.nx * s.dp - s.p.x[i];  // mirrored: most change box
+  s.d.migrate(s.p);
+  const std::int64_t total = std::int64_t(s.nx) * s.ny;
+  const ParticleArrays block = s.d.in_id_blocks(s.p, total);
+  const int me = world().rank(), size = world().size();
+  const std::int64_t first = first_id(total, me, size);
+  ASSERT_EQ(std::int64_t(block.size()), first_id(total, me + 1, size) - first);
+  for (std::size_t k = 0; k < block.size(); ++k) {
+    ASSERT_EQ(block.id[k], std::uint64_t(first + std::int64_t(k)));
+    // Each particle's fields came with it (the lattice's x mirrored, from its id).
+    const std::int64_t id = first + std::int64_t(k);
+    ASSERT_EQ(block.x[k], s.nx * s.dp - (double(id % s.nx) + 0.5) * s.dp);
+  }
+  expect_each_id_once(all_ids(block), std::size_t(total));
+  // One particle counted twice (the last process's first one doubled), or one lost.
+  for (const bool doubled : {true, false}) {
+    ParticleArrays bad = s.p;
+    if (me == size - 1 && bad.size() > 0) {
+      if (doubled) bad.id[bad.size() - 1] = bad.id[0];
+      else bad.resize(bad.size() - 1);
+    }
+    EXPECT_THROW(s.d.in_id_blocks(bad, total), RunError) << (doubled ? "a particle counted twice" : "a particle lost");
+  }
 }
 
 TEST(ReproducibleSums, SameBitsForAnyOrderAndSplitAndCloseToTheExactSum) {
@@ -229,25 +262,3 @@ TEST(CellList, OrdersEachCellById) {
 
 }  // namespace
 }  // namespace solidus::sph
-
-int main(int argc, char** argv) {
-  solidus::parallel::Session mpi(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  // Only process 0 reports (Session silences the others' stderr; gtest prints to stdout).
-  if (solidus::parallel::Communicator::world().rank() != 0) {
-    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  const int failed = RUN_ALL_TESTS();
-  // Every process's verdict: a failure on any fails the run, and process 0 names the processes.
-  const auto& world = solidus::parallel::Communicator::world();
-  const int failing = ::testing::UnitTest::GetInstance()->failed_test_count();
-  const std::vector<std::int64_t> by_process = world.all_gather({failing});
-  bool any = failed != 0;
-  for (std::size_t q = 0; q < by_process.size(); ++q)
-    if (by_process[q] > 0) {
-      any = true;
-      if (world.rank() == 0) std::printf("process %zu: %lld test(s) failed\n", q, (long long)by_process[q]);
-    }
-  return mpi.finish(any ? 1 : 0);
-}
