@@ -499,13 +499,15 @@ void CheckpointWriter::write_snapshot(const Snapshot& s, const Rows& rows) {
   agree(error, false);
   auto mine = std::make_shared<RowsToWrite>();
   mine->offset = rows.offset;
-  for (const auto& [species, p] : s.particles)
+  for (const auto& [name, p] : s.particles) {
+    const std::string species = base + "/particles/" + name + "/";  // (clang 14 captures no structured binding)
     for_each_particle_dataset(p, dimension_, [&](const std::string& record, const char* component, const auto& v,
                                                  const std::string&) {
-      mine->datasets.emplace_back(base + "/particles/" + species + "/" + record +
+      mine->datasets.emplace_back(species + record +
                                       (component ? std::string("/") + component : std::string()),
                                   v);
     });
+  }
   Op layout;
   if (leads()) {
     Snapshot outline = s;  // what process 0 lays out: its rows' values are not needed for that

@@ -143,8 +143,8 @@ class CheckpointWriter {
   // ---- Several processes, one file (solidus-sph under mpirun, the MPI build). Process 0's
   // writer lays the file out as on one process, with each per-particle dataset at its full
   // length; then every process writes its own rows into it, at once, through parallel HDF5
-  // (MPI-IO, h5::SharedFile). The file is the one a process alone writes, byte for byte in its
-  // data, so every later stage reads it unchanged.
+  // (MPI-IO, h5::SharedFile). The file holds what a process alone writes (h5diff-equal), so
+  // every later stage reads it unchanged.
   //
   // Makes this writer process 0's of `comm`: from here the two calls below and flush() are
   // collective (each process of `comm` makes them, in the same order); the others are process
