@@ -1,12 +1,11 @@
-// The SPH particles over MPI processes (sph/domain_decomposition.hpp): migration, halo and
-// rebalancing each lose no particle and count none twice, and the reproducible sums do not depend
-// on the order or the split of their terms. Runs under `mpirun -np 3` in the MPI build (ctest
-// label mpi), and on one process in the serial build, where the checks still hold (trivially for
-// the exchanges).
+// The SPH particles over MPI processes (sph/domain_decomposition.hpp): migration, halo,
+// rebalancing and the checkpoint writer's id blocks each lose no particle and count none twice,
+// and the reproducible sums do not depend on the order or the split of their terms. Runs under
+// `mpirun -np 3` in the MPI build (ctest label mpi), and on one process in the serial build,
+// where the checks still hold (trivially for the exchanges).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
 #include <cstring>
 #include <limits>
