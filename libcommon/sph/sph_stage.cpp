@@ -244,7 +244,8 @@ SphRunSummary run_sph(const SphOptions& o, const cli::ToolContext& ctx) {
     // This process's block of the particles in id order: its rows of the snapshot and the state.
     const FlowSolver::IdBlock block = solver.particles_in_id_blocks();
     const io::Rows rows{block.first_id, block.total};
-    if (old) writer->remove("/data/" + std::to_string(*old));  // process 0's (as every call but the three with rows)
+    // Of the writer's calls, the two with rows and flush() are every process's; the others process 0's.
+    if (old) writer->remove("/data/" + std::to_string(*old));
     io::Snapshot snap;
     snap.step = solver.step();
     snap.time = solver.time();
