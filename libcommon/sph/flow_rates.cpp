@@ -147,12 +147,12 @@ std::int64_t compute_heat_rates(const PairLoopConfig& config, const CellList& ce
 }
 
 void compute_flow_and_heat_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
-                                 FlowRates& rates, HeatRates& heat, Movers& movers) {
+                                 FlowRates& rates, HeatRates& heat, Movers& movers, bool at_rest_from_movers) {
   in_build(config.build, cells, view, [&]<PairLoopBuild B>() {
     rates.resize(cells.order.size());
     heat.resize(cells.order.size());
     movers.build(cells, view);
-    flow_and_heat_rates_in<B>(config, some_viscosity(cells, view), cells, view, movers, rates, heat);
+    flow_and_heat_rates_in<B>(config, some_viscosity(cells, view), cells, view, movers, rates, heat, at_rest_from_movers);
   });
 }
 

@@ -126,8 +126,11 @@ std::int64_t compute_heat_rates(const PairLoopConfig& config, const CellList& ce
 /// The flow and heat conduction in one pass of the pair loop. Each term keeps its own sums, so
 /// the rates are bitwise those of compute_flow_rates() and compute_heat_rates(), but for a wall
 /// particle at rest that conducts: it gathers whole rows instead of the movers only, which sums
-/// its continuity in another lane order (and counts its pairs with other walls at rest).
+/// its continuity in another lane order (and counts its pairs with other walls at rest). With
+/// `at_rest_from_movers` it gathers from the movers only (the flow's rates are then bitwise
+/// compute_flow_rates()'), and its heat leaves out every pair between two particles at rest:
+/// the caller conducts those apart.
 void compute_flow_and_heat_rates(const FlowTermsConfig& config, const CellList& cells, const PairView& view,
-                                 FlowRates& rates, HeatRates& heat, Movers& movers);
+                                 FlowRates& rates, HeatRates& heat, Movers& movers, bool at_rest_from_movers = false);
 
 }  // namespace solidus::sph

@@ -182,8 +182,8 @@ void FlowSolver::update_phase() {
   }
 }
 
-void FlowSolver::count_wall_heat(double dt) {
-  const bool each = !wall_heat_by_id_.empty(), sources = !source_by_id_.empty();
+void FlowSolver::count_wall_heat(double dt, bool with_sources) {
+  const bool each = !wall_heat_by_id_.empty(), sources = with_sources && !source_by_id_.empty();
   // Sum 0: the heat rate of the walls; 1: the coupled solver's sources (this process's particles).
   parallel::ReproducibleSums& sums = wall_sums_;
   sums.reset();
@@ -259,24 +259,31 @@ void FlowSolver::fill_heat_view() {
   }
 }
 
-double FlowSolver::thermal_limit(std::size_t* at) const {
+double FlowSolver::thermal_limit(std::size_t* at, double* at_rest) const {
   const double ch2 = s_.heat.dt_factor * s_.terms.h * s_.terms.h;
   const std::size_t n = owned_;
-  Min limit;
+  Min limit, rest;
 #pragma omp parallel
   {
-    Min mine;
+    Min mine, mine_at_rest;
 #pragma omp for schedule(static) nowait
     for (std::size_t i = 0; i < n; ++i) {
       if (!conducts(i)) continue;
       const ThermalMaterial& mat = material_of(i);
       const double t = p_.temperature[i], k = s_.heat.conduction_factor * mat.table->conductivity(t);
-      if (k > 0.0) mine.take(ch2 * p_.rho[i] * mat.enthalpy->heat_capacity(t) / k, i);
+      if (!(k > 0.0)) continue;
+      const double dt = ch2 * p_.rho[i] * mat.enthalpy->heat_capacity(t) / k;
+      mine.take(dt, i);
+      if (!moves(i)) mine_at_rest.take(dt, i);
     }
 #pragma omp critical
-    limit.take(mine.value, mine.at);
+    {
+      limit.take(mine.value, mine.at);
+      rest.take(mine_at_rest.value, mine_at_rest.at);
+    }
   }
   if (at) *at = limit.at;
+  if (at_rest) *at_rest = rest.value;
   return limit.value;
 }
 
@@ -382,10 +389,8 @@ void FlowSolver::mark_gathering_particles() {
   }
 }
 
-std::int64_t FlowSolver::evaluate_rates() {
-  attach_halo();
+void FlowSolver::fill_view() {
   const std::size_t n = p_.size();
-  cells_.build(p_, grid_);
   const double lx = s_.guard.domain.lo[0], ly = s_.guard.domain.lo[1],
                lz = s_.terms.dim == 3 ? s_.guard.domain.lo[2] : 0.0;
   const bool cavitates = s_.phase.on;
@@ -417,6 +422,17 @@ std::int64_t FlowSolver::evaluate_rates() {
     view_.nu[k] = float(p_.nu[m]);
     view_.halo[k] = m >= owned_ ? 1 : 0;
   }
+}
+
+bool FlowSolver::conducts_at_rest_apart() const {
+  return s_.heat.on() && s_.heat.wall_conduction_interval > 0.0 && flowing();
+}
+
+std::int64_t FlowSolver::evaluate_rates() {
+  attach_halo();
+  const std::size_t n = p_.size();
+  cells_.build(p_, grid_);
+  fill_view();
   const bool heat = s_.heat.on();
   if (heat) fill_heat_view();
   if (!flowing()) {
@@ -433,7 +449,7 @@ std::int64_t FlowSolver::evaluate_rates() {
   }
   mark_gathering_particles();
   if (heat)
-    compute_flow_and_heat_rates(s_.terms, cells_, view_, rates_, heat_rates_, movers_);
+    compute_flow_and_heat_rates(s_.terms, cells_, view_, rates_, heat_rates_, movers_, conducts_at_rest_apart());
   else
     compute_flow_rates(s_.terms, cells_, view_, rates_, movers_);
   const double gx = s_.gravity[0], gy = s_.gravity[1], gz = s_.terms.dim == 3 ? s_.gravity[2] : 0.0;
@@ -461,7 +477,9 @@ std::int64_t FlowSolver::evaluate_rates() {
 DtCriteria FlowSolver::criteria(std::size_t* binding_particle) const {
   DtCriteria c;
   std::size_t thermal_at = 0;
-  if (s_.heat.on()) c.thermal = thermal_limit(&thermal_at);
+  double rest = std::numeric_limits<double>::infinity();
+  if (s_.heat.on()) c.thermal = thermal_limit(&thermal_at, &rest);
+  if (conducts_at_rest_apart()) rest_limit_ = s_.comm.min(rest);
   if (!flowing()) {
     const double here = c.thermal;
     c.thermal = s_.comm.min(c.thermal);
@@ -526,6 +544,37 @@ void FlowSolver::add_heat_sources() {
     if (p_.kind[i] == Kind::fluid) dh_[i] += source_by_id_[p_.id[i]] / p_.mass[i];
 }
 
+std::int64_t FlowSolver::conduct_at_rest() {
+  const double dt = h_.wall_conduction_lag;
+  h_.wall_conduction_lag = 0.0;
+  attach_halo();
+  const std::size_t n = p_.size();
+  cells_.build(p_, grid_);
+  fill_view();
+  fill_heat_view();
+  // The movers take no part: every pair with one was stepped with the flow (a zero conductivity
+  // makes the pair's term zero, and the particle gather nothing).
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k)
+    if (view_.moves(k)) view_.conductivity[k] = 0.0f;
+  const std::int64_t pairs = compute_heat_rates(s_.terms, cells_, view_, heat_rates_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t m = cells_.order[k];
+    dh_[m] = double(heat_rates_.dh_dt[k]);
+  }
+  drop_halo();
+  // Forward Euler over the lag (stable: the lag is at most the thermal limit of these particles).
+  const bool walls_step = s_.heat.walls == WallThermal::conducting;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < owned_; ++i)
+    if (p_.kind[i] == Kind::fluid || walls_step) p_.enthalpy[i] += dt * dh_[i];
+  count_wall_heat(dt, false);
+  update_temperatures();
+  if (s_.phase.on) update_phase();
+  return boxes_ ? s_.comm.sum(pairs) : pairs;
+}
+
 std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool land) {
   if (s_.reorder_every > 0 && h_.step % s_.reorder_every == 0) {
     if (boxes_) {  // the boxes follow the work, and the particles their boxes
@@ -556,6 +605,7 @@ std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool
                                              to_string(choice.binding) + " criterion) at step " + std::to_string(h_.step)};
     return bad;
   }
+  const bool apart = conducts_at_rest_apart();
   if (s_.integrator == Integrator::verlet)
     verlet_step(choice.dt);
   else
@@ -567,6 +617,14 @@ std::optional<BlowUp> FlowSolver::advance(StepReport& report, double until, bool
   if (boxes_) report.pairs = s_.comm.sum(report.pairs);
   if (s_.outflow == Outflow::remove && flowing()) remove_outflow();
   if (s_.rest.on()) update_regime();
+  if (apart) h_.wall_conduction_lag += choice.dt;
+  if (h_.wall_conduction_lag > 0.0) {
+    // Stepped apart once the next step would take the lag past the interval or the particles'
+    // own limit; at once at a snapshot or the end, before heat-only stepping (which takes every
+    // pair), or with the interval set to 0 on a resume.
+    const double cap = conducts_at_rest_apart() ? std::min(s_.heat.wall_conduction_interval, rest_limit_) : 0.0;
+    if (h_.wall_conduction_lag + choice.dt > cap || h_.time >= until) report.pairs += conduct_at_rest();
+  }
   return agree(check_state(p_, s_.guard, h_.step, h_.time));
 }
 

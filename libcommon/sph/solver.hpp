@@ -64,6 +64,14 @@ struct HeatSettings {
   // of the particles' lattice makes the discrete operator exact for a quadratic temperature on
   // it, where Eq. 8 alone conducts 3.7 % too little at h = 1.3 dp in 2D (1 = Eq. 8 as it is).
   double conduction_factor = 1.0;
+  // Multi-rate conduction: between two particles at rest (walls, rigid solids) no flow term acts,
+  // only heat, whose own limit is orders of magnitude longer than the acoustic step. > 0: while
+  // the flow is solved, those pairs are left out of each step and stepped apart, by forward
+  // Euler over the time since, once this long has passed (or their thermal limit, if shorter), at
+  // every `until` of advance() (a snapshot, the end) and before heat-only stepping; pairs with a
+  // mover stay in every step. In the seed's free fall they are 93 % of the pairs once the steel
+  // has run off. 0: every pair in every step.
+  double wall_conduction_interval = 0.0;  // s
   bool on() const { return fluid.enthalpy != nullptr; }
 };
 
@@ -93,6 +101,9 @@ struct SolverHistory {
   std::int64_t outflow_particles = 0;
   double outflow_mass = 0.0;       // kg (per metre in 2D)
   double outflow_enthalpy = 0.0;   // J (per metre in 2D), sum m H (heat on; else 0)
+  // HeatSettings::wall_conduction_interval: the time whose conduction between particles at rest
+  // is still to be stepped.
+  double wall_conduction_lag = 0.0;  // s
 };
 
 /// Eq. 8's operator on the simple lattice of spacing dp in `dim` dimensions, applied to
@@ -211,6 +222,12 @@ class FlowSolver {
   // Builds the cell list, gathers the float view, runs the pair loop and scatters the rates
   // (plus gravity) to ax_, ay_, az_, drho_ in memory order. Returns the pairs gathered.
   std::int64_t evaluate_rates();
+  // The float view of the particles in cell order (positions, velocities, density, pressure...).
+  void fill_view();
+  // HeatSettings::wall_conduction_interval: this step leaves the pairs between particles at rest
+  // out; conduct_at_rest() steps them over the lag (collective) and returns the pairs gathered.
+  bool conducts_at_rest_apart() const;
+  std::int64_t conduct_at_rest();
   // Flags the boundary particles that have a fluid or moving particle within reach.
   void mark_gathering_particles();
   DtCriteria criteria(std::size_t* binding_particle) const;
@@ -222,8 +239,9 @@ class FlowSolver {
   bool moves(std::size_t i) const { return p_.kind[i] == Kind::fluid && !p_.rigid[i]; }
   // Solid fraction, viscosity, reference density, rigidity and void fraction from T and rho.
   void update_phase();
-  // Adds dt * sum over walls of m dH/dt (the heat the walls take in this step) to wall_heat_.
-  void count_wall_heat(double dt);
+  // Adds dt * sum over walls of m dH/dt (the heat the walls take in this step) to wall_heat_,
+  // and the coupled solver's sources to source_heat (with_sources).
+  void count_wall_heat(double dt, bool with_sources = true);
   // dh_ += the coupled solver's heat source / mass (fluid particles).
   void add_heat_sources();
   // The flow is solved in this step: on, and not in a heat-only stretch.
@@ -233,7 +251,9 @@ class FlowSolver {
   // Outflow::remove: takes the fluid particles outside the domain box out of this process's.
   void remove_outflow();
   void fill_heat_view();
-  double thermal_limit(std::size_t* at) const;
+  // The thermal limit over the particles that conduct (the first attaining it at `at`); at_rest:
+  // over those that are not moving fluid.
+  double thermal_limit(std::size_t* at, double* at_rest = nullptr) const;
   void update_temperatures();
 
   // A field dq/dt = rate that the integrator steps: value and previous (Verlet's n-1) are the
@@ -282,6 +302,7 @@ class FlowSolver {
   std::int64_t id_end_ = 0;                 // every id is below it (particles_in_id_blocks)
   std::vector<std::int64_t> work_;          // pairs each owned particle gathered (rebalancing)
   mutable bool binding_here_ = true;        // criteria(): this process holds the binding particle
+  mutable double rest_limit_ = 0.0;         // criteria(): the thermal limit of the particles at rest (every process's)
   parallel::ReproducibleSums wall_sums_{2};  // count_wall_heat(), every step
 };
 

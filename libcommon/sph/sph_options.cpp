@@ -121,6 +121,11 @@ void add_sph_options(CLI::App& app, SphOptions& o) {
   app.add_option("--thermal-dt-factor", o.thermal_dt_factor,
                  "C of the thermal time-step limit dt <= C rho c_p h^2/k [1], c_p = dH/dT (latent heat included)")
       ->check(cli::positive())->capture_default_str()->group(ht);
+  app.add_option("--wall-conduction-interval", o.wall_conduction_interval,
+                 "Multi-rate conduction: while the flow is solved, conduct between particles at rest (walls, rigid "
+                 "solids) apart, every this long, by the time since [s] (capped by their thermal limit; also at each "
+                 "snapshot and the end); their pairs with moving fluid stay in every step (0: every pair every step)")
+      ->check(cli::non_negative())->capture_default_str()->group(ht);
   app.add_option("--conduction-correction", o.conduction_correction,
                  "Scale Eq. 8 by the inverse of its moment on the particles' simple lattice, so that it conducts "
                  "exactly on it (Eq. 8 alone: 3.7 % too little at h = 1.3 dp in 2D) [bool]; a seed input's lattice "

@@ -173,12 +173,14 @@ void set_up_heat(const SphOptions& o, SphSetup& s, bool from_scene) {
   HeatSettings& heat = s.settings.heat;
   heat.walls = wall_thermal_from_string(o.wall_thermal);
   heat.dt_factor = o.thermal_dt_factor;
+  heat.wall_conduction_interval = o.wall_conduction_interval;
   if (o.material.empty()) {
     const SphOptions d;
     const std::pair<bool, const char*> heat_only[] = {{!o.wall_material.empty(), "--wall-material"},
                                                      {o.wall_thermal != d.wall_thermal, "--wall-thermal"},
                                                      {o.enthalpy_model != d.enthalpy_model, "--enthalpy-model"},
                                                      {o.thermal_dt_factor != d.thermal_dt_factor, "--thermal-dt-factor"},
+                                                     {o.wall_conduction_interval != d.wall_conduction_interval, "--wall-conduction-interval"},
                                                      {o.conduction_correction != d.conduction_correction, "--conduction-correction"},
                                                      {o.liquid_viscosity != d.liquid_viscosity, "--liquid-viscosity"},
                                                      {o.solid_viscosity != d.solid_viscosity, "--solid-viscosity"},

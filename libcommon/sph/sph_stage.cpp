@@ -92,6 +92,7 @@ io::SolverState solver_history_state(const FlowSolver& solver) {
   st.reals["wall_heat"] = {h.wall_heat};
   st.reals["source_heat"] = {h.source_heat};
   st.integers["regime"] = {h.heat_only ? 1 : 0, h.calm_steps};
+  if (solver.settings().heat.on()) st.reals["wall_conduction_lag"] = {h.wall_conduction_lag};
   if (solver.settings().outflow == Outflow::remove) {
     st.integers["outflow_particles"] = {h.outflow_particles};
     st.reals["outflow"] = {h.outflow_mass, h.outflow_enthalpy};
@@ -126,6 +127,11 @@ SolverHistory history_from_state(const io::SolverState& st, const fs::path& file
     throw InputError(file.string() + ": /state/sph/integers/regime holds no regime a run has");
   history.heat_only = regime[0] == 1;
   history.calm_steps = regime[1];
+  if (st.reals.count("wall_conduction_lag")) {
+    history.wall_conduction_lag = take(st.reals, "wall_conduction_lag", 1, file)[0];
+    if (!(history.wall_conduction_lag >= 0.0) || !std::isfinite(history.wall_conduction_lag))
+      throw InputError(file.string() + ": /state/sph/reals/wall_conduction_lag holds no lag a run has (a time >= 0)");
+  }
   if (st.integers.count("outflow_particles")) {
     history.outflow_particles = take(st.integers, "outflow_particles", 1, file)[0];
     const auto outflow = take(st.reals, "outflow", 2, file);

@@ -62,6 +62,7 @@ struct SphOptions {
   std::string enthalpy_model = "tabulated";
   std::string wall_thermal = "conducting";
   double thermal_dt_factor = 0.1;
+  double wall_conduction_interval = 0.0;  // s (HeatSettings; 0: every pair in every step)
   bool conduction_correction = true;  // 1 / lattice_conduction_moment on every conductivity
   std::vector<std::string> probes;  // "NAME:x,y,z" [m], virtual thermocouples (with --material)
   bool flow = true;  // false: heat alone, the particles held where they are

@@ -4,6 +4,7 @@
 //    the float pair sums (heat alone, and with the flow on at rest);
 //  - two blocks at 1580 and 1520 C in contact against the erf solution of two semi-infinite
 //    bodies (heat alone, then with the flow on: a liquid at rest under no gravity);
+//  - a liquid against a conducting wall, with the multi-rate conduction too, against the erf;
 //  - --resume and 1 vs 2 threads give h5diff-equal outputs with heat on;
 //  - bad heat input: exit 2 and one line naming the option.
 #include <gtest/gtest.h>
@@ -143,45 +144,100 @@ TEST(SphHeat, InsulatedBlockConservesTotalEnthalpyToRoundOff) {
 // the free top and bottom, beyond the kernel's reach 2h = 2.6 dp) is checked: the exact
 // solution does not depend on y, and the free edges, which conduct nothing across, are
 // insulated walls for it.
+namespace {
+constexpr int contact_half = 40, contact_height = 20;
+constexpr double contact_k = 300.0, contact_alpha = contact_k / (rho * cp);
+const double contact_end_time = std::pow(6.0 * dp, 2) / contact_alpha;
+
+// The last snapshot of `file` against the erf solution: the largest error over the middle row
+// and the interface's (the mean of its two particles), as fractions of the jump; the largest
+// speed, and sum m H over every particle.
+struct ContactErrors {
+  double profile = 0.0, interface = 0.0, speed = 0.0, enthalpy = 0.0, time = 0.0;
+};
+ContactErrors contact_errors(const std::filesystem::path& file) {
+  const double t1 = 1580.0 + kelvin, t2 = 1520.0 + kelvin, tm = 0.5 * (t1 + t2), jump = t1 - t2;
+  io::CheckpointReader r(file, {io::Stage::sph});
+  const auto last = r.steps().back();
+  const auto p = r.read_particles(last.step, "fluid");
+  const double spread = 2.0 * std::sqrt(contact_alpha * last.time);
+  ContactErrors e;
+  e.time = last.time;
+  double interface_sum = 0.0;
+  int row = 0, at_interface = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e.speed = std::max(e.speed, std::hypot(p.vx[i], p.vy[i]));
+    e.enthalpy += p.mass[i] * p.enthalpy[i];
+    if (std::fabs(p.y[i] - 0.5 * contact_height * dp - 0.5 * dp) > 0.25 * dp) continue;
+    ++row;
+    const double x = p.x[i] - contact_half * dp, exact = tm - 0.5 * jump * std::erf(x / spread);
+    e.profile = std::max(e.profile, std::fabs(p.temperature[i] - exact) / jump);
+    if (std::fabs(x) < dp) interface_sum += p.temperature[i], ++at_interface;
+  }
+  EXPECT_EQ(row, 2 * contact_half);
+  EXPECT_EQ(at_interface, 2);
+  e.interface = std::fabs(0.5 * interface_sum - tm) / jump;
+  return e;
+}
+}  // namespace
+
 TEST(SphHeat, TwoBodiesInContactFollowTheErfSolution) {
   solidus::test::TempDir dir;
-  const double k = 300.0, alpha = k / (rho * cp);
-  const auto material = write_material(dir / "liquid.csv", k, k);
-  const int half = 40, height = 20;
-  const double t1 = 1580.0 + kelvin, t2 = 1520.0 + kelvin, tm = 0.5 * (t1 + t2), jump = t1 - t2;
-  const double x0 = half * dp, end_time = std::pow(6.0 * dp, 2) / alpha;
+  const auto material = write_material(dir / "liquid.csv", contact_k, contact_k);
   for (const bool flow : {false, true}) {
     SCOPED_TRACE(flow ? "flow on, at rest" : "heat alone");
-    SphOptions o = two_blocks(material, half, height, dir / "two_bodies.h5");
+    SphOptions o = two_blocks(material, contact_half, contact_height, dir / "two_bodies.h5");
     o.flow = flow;
-    o.end_time = end_time;
+    o.end_time = contact_end_time;
     const auto summary = run_sph(o, sphtest::quiet_context());
-    io::CheckpointReader r(o.output, {io::Stage::sph});
-    const auto last = r.steps().back();
-    const auto p = r.read_particles(last.step, "fluid");
-    const double spread = 2.0 * std::sqrt(alpha * last.time);
-    double worst = 0.0, interface_sum = 0.0, speed = 0.0;
-    int row = 0, at_interface = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      speed = std::max(speed, std::hypot(p.vx[i], p.vy[i]));
-      if (std::fabs(p.y[i] - 0.5 * height * dp - 0.5 * dp) > 0.25 * dp) continue;
-      ++row;
-      const double x = p.x[i] - x0, exact = tm - 0.5 * jump * std::erf(x / spread);
-      worst = std::max(worst, std::fabs(p.temperature[i] - exact) / jump);
-      if (std::fabs(x) < dp) interface_sum += p.temperature[i], ++at_interface;
-    }
-    ASSERT_EQ(row, 2 * half);
-    ASSERT_EQ(at_interface, 2);
-    const double interface_error = std::fabs(0.5 * interface_sum - tm) / jump;
+    const ContactErrors e = contact_errors(o.output);
     std::printf("[ figure ] two bodies (%s): %lld steps to t = %.4g s (sqrt(alpha t) = %.2f dp), profile error "
                 "%.3g of the jump (max over the middle row), interface %.3g, largest speed %.3g m/s\n",
-                flow ? "flow on" : "heat alone", static_cast<long long>(summary.steps), last.time,
-                0.5 * spread / dp, worst, interface_error, speed);
-    EXPECT_LT(worst, 0.01);
-    EXPECT_LT(interface_error, 0.01);
+                flow ? "flow on" : "heat alone", static_cast<long long>(summary.steps), e.time,
+                std::sqrt(contact_alpha * e.time) / dp, e.profile, e.interface, e.speed);
+    EXPECT_LT(e.profile, 0.01);
+    EXPECT_LT(e.interface, 0.01);
     if (flow) {
-      EXPECT_EQ(speed, 0.0);  // a liquid at rest without gravity stays at rest
+      EXPECT_EQ(e.speed, 0.0);  // a liquid at rest without gravity stays at rest
     }
+  }
+}
+
+// The same contact with the right body a conducting wall plate of the same material (flow on,
+// no gravity: nothing moves), and the multi-rate conduction (--wall-conduction-interval): the
+// plate's internal pairs stepped apart, here at the longest interval there is, the plate's own
+// thermal limit, about 11 acoustic steps. Both against the erf solution, within 1 % of the jump
+// as the two liquids; the multi-rate run gathers fewer pairs (it does step them apart).
+TEST(SphHeat, LiquidAgainstAConductingWallFollowsTheErfSolutionWithMultiRateConduction) {
+  solidus::test::TempDir dir;
+  const auto material = write_material(dir / "liquid.csv", contact_k, contact_k);
+  std::int64_t pairs_every_step = 0;
+  for (const double interval : {0.0, 1.0}) {
+    SCOPED_TRACE("--wall-conduction-interval " + std::to_string(interval));
+    SphOptions o = two_blocks(material, contact_half, contact_height, dir / "wall.h5");
+    o.fluid_blocks.resize(1);
+    o.block_temperatures_C = {1580.0};
+    o.boundary_plates = {std::to_string(contact_half * dp) + " 0 " + std::to_string(2 * contact_half * dp) + " " +
+                         std::to_string(contact_height * dp)};
+    o.wall_temperature_C = 1520.0;
+    o.wall_conduction_interval = interval;
+    o.end_time = contact_end_time;
+    const auto summary = run_sph(o, sphtest::quiet_context());
+    const ContactErrors e = contact_errors(o.output);
+    io::CheckpointReader r(o.output, {io::Stage::sph});
+    const double e0 = r.read_series("run").column("total_enthalpy").front();
+    std::printf("[ figure ] liquid against a wall (interval %g s): %lld steps, %lld pairs, profile error %.3g of the "
+                "jump, interface %.3g, total enthalpy drift %.2e of it\n",
+                interval, static_cast<long long>(summary.steps), static_cast<long long>(summary.pairs), e.profile,
+                e.interface, (e.enthalpy - e0) / e0);
+    EXPECT_LT(e.profile, 0.01);
+    EXPECT_LT(e.interface, 0.01);
+    EXPECT_EQ(e.speed, 0.0);
+    EXPECT_NEAR(e.enthalpy, e0, 1e-9 * e0);  // the pairs stepped apart conserve it too
+    if (interval == 0.0)
+      pairs_every_step = summary.pairs;
+    else
+      EXPECT_LT(double(summary.pairs), 0.8 * double(pairs_every_step));
   }
 }
 
@@ -202,7 +258,10 @@ std::string hot_tank(const std::filesystem::path& material, const std::filesyste
 TEST(SphHeat, ResumeAndThreadCountAreBitwiseWithHeat) {
   solidus::test::TempDir dir;
   const auto material = write_material(dir / "liquid.csv", 200.0, 400.0);
-  for (const std::string scheme : {"--integrator verlet", "--integrator symplectic --enthalpy-model seed"}) {
+  // The third: the walls' internal conduction stepped apart (--wall-conduction-interval, capped by
+  // their thermal limit: about every 10 steps), the resume in the middle of an interval.
+  for (const std::string scheme : {"--integrator verlet", "--integrator symplectic --enthalpy-model seed",
+                                   "--integrator verlet --wall-conduction-interval 0.00123"}) {
     SCOPED_TRACE(scheme);
     auto run = [&](const std::string& name, const std::string& extra) {
       std::string out;
@@ -246,6 +305,8 @@ TEST(SphHeat, BadHeatInputIsRefusedNamingTheOption) {
        "--block-temperature-C"},
       {"--wall-thermal insulated", "--wall-thermal"},
       {"--flow false", "--flow"},
+      {"--wall-conduction-interval 0.01", "--wall-conduction-interval"},
+      {"--material " + material.string() + " --wall-conduction-interval -1", "--wall-conduction-interval"},
   };
   for (const auto& [args, option] : cases) {
     SCOPED_TRACE(args);

@@ -12,7 +12,7 @@ template <PairLoopBuild B>
 void flow_rates_in(const FlowTermsConfig&, bool laminar, const CellList&, const PairView&, const Movers&, FlowRates&);
 template <PairLoopBuild B>
 void flow_and_heat_rates_in(const FlowTermsConfig&, bool laminar, const CellList&, const PairView&, const Movers&,
-                            FlowRates&, HeatRates&);
+                            FlowRates&, HeatRates&, bool at_rest_from_movers);
 // heat_unit.cpp
 template <PairLoopBuild B>
 void heat_rates_in(const PairLoopConfig&, const CellList&, const PairView&, HeatRates&);

@@ -9,10 +9,11 @@ namespace solidus::sph {
 
 template <>
 void flow_and_heat_rates_in<SOLIDUS_SPH_BUILD>(const FlowTermsConfig& c, bool laminar, const CellList& cells,
-                                               const PairView& v, const Movers& mv, FlowRates& r, HeatRates& heat) {
+                                               const PairView& v, const Movers& mv, FlowRates& r, HeatRates& heat,
+                                               bool at_rest_from_movers) {
   with_flow_pieces(c, laminar, v, r, [&]<int Dim, class Kernel>(auto pieces) {
     gather_list<Dim, Kernel>(c.h, c.cells_per_support, cells, v, &mv,
-                             std::tuple_cat(std::move(pieces), std::tuple{HeatConduction{v, heat}}));
+                             std::tuple_cat(std::move(pieces), std::tuple{HeatConduction{v, heat, at_rest_from_movers}}));
   });
 }
 

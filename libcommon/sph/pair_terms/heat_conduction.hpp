@@ -6,7 +6,10 @@
 // the flux continuous across a jump of conductivity, and each pair's term is antisymmetric
 // (m_i dH_i + m_j dH_j = 0: energy is conserved pair by pair). Every particle with k > 0
 // gathers from every neighbour (boundary particles exchange heat too), so a list holding this
-// piece never lets a wall particle gather from the movers only. Stores HeatRates::dh_dt.
+// piece lets no wall particle gather from the movers only; unless `at_rest_from_movers`: then
+// the particles at rest (walls, rigid solids) take only their pairs with the movers, as the flow
+// terms do, and the solver conducts between them apart (HeatSettings::wall_conduction_interval).
+// Stores HeatRates::dh_dt.
 //
 // The temperature column holds T minus an offset (PairView::temperature): only differences
 // enter, and T ~ 1800 K itself would keep 1.2e-4 K in float.
@@ -18,6 +21,7 @@ namespace {
 struct HeatConduction {
   const PairView& v;
   HeatRates& out;
+  bool at_rest_from_movers = false;
 
   struct Sums {
     VF dh{};
@@ -26,8 +30,9 @@ struct HeatConduction {
     const float *m, *rho, *t, *k;
     float t_i, k_i, four_k_over_rho_i;
   };
-  bool gathers(std::size_t i) const { return v.conductivity[i] > 0.0f; }
-  bool allows_subset(std::size_t i) const { return !gathers(i); }
+  // At rest from the movers: only where the flow's mark finds a mover within reach (PairView::gathers).
+  bool gathers(std::size_t i) const { return v.conductivity[i] > 0.0f && (!at_rest_from_movers || v.gathers[i]); }
+  bool allows_subset(std::size_t i) const { return at_rest_from_movers ? !v.moves(i) : !gathers(i); }
   Row row(std::size_t i, const PairView& src) const {
     return {src.mass.data(),   src.rho.data(),      src.temperature.data(), src.conductivity.data(),
             v.temperature[i], v.conductivity[i], 4.0f * v.conductivity[i] / v.rho[i]};
