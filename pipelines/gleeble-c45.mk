@@ -7,6 +7,11 @@
 #
 #   make -f pipelines/gleeble-c45.mk resume-sph    # continue a hybrid stage that stopped
 #
+#   make -f pipelines/gleeble-c45.mk refined       # the whole scene on a Gmsh mesh refined in the
+#                                                  # core (cases/gleeble-c45/refined.geo; needs gmsh,
+#                                                  # pipelines/setup-debian.sh --gmsh), in runs/gleeble-c45-refined/
+#   make -f pipelines/gleeble-c45.mk MESH_GEO=FILE.geo OUT=DIR   # the same on any Gmsh geometry
+#
 # Each stage's output is a real file target whose prerequisites are the previous stage's
 # output, the tool binary and the stage's own parameters (cases/gleeble-c45/<stage>.ini), so
 # editing one stage's parameters re-runs that stage and what follows, nothing before it.
@@ -30,7 +35,7 @@ PORES := $(BIN)/solidus-pores/solidus-pores
 INFO := $(BIN)/solidus-info/solidus-info
 
 .PHONY: all mesh heat seed sph pores report summary clean restart-from-mesh restart-from-heat \
-        restart-from-seed restart-from-sph restart-from-pores resume-heat resume-sph
+        restart-from-seed restart-from-sph restart-from-pores resume-heat resume-sph refined
 all: summary report
 
 mesh: $(OUT)/mesh.h5
@@ -43,8 +48,24 @@ report: $(OUT)/report.txt
 $(OUT):
 	mkdir -p $@
 
+# The mesh: solidus-mesh's cylinder of mesh.ini, or (MESH_GEO) a Gmsh geometry meshed by gmsh and
+# imported. gmsh runs without address-space randomisation (setarch -R): its 3D mesher orders
+# elements by their addresses, so that otherwise one .geo gives a slightly different mesh each run.
+MESH_GEO ?=
+GMSH ?= gmsh
+ifeq ($(MESH_GEO),)
 $(OUT)/mesh.h5: $(CASE)/mesh.ini $(MESH) | $(OUT)
 	$(MESH) --config $(CASE)/mesh.ini --output $@
+else
+$(OUT)/mesh.msh: $(MESH_GEO) | $(OUT)
+	@command -v $(GMSH) >/dev/null || { echo "$@: needs gmsh (bash pipelines/setup-debian.sh --gmsh)" >&2; exit 2; }
+	setarch $$(uname -m) -R $(GMSH) -3 -nt 1 -format msh41 $< -o $@.tmp > $@.log && mv $@.tmp $@
+$(OUT)/mesh.h5: $(OUT)/mesh.msh $(MESH)
+	$(MESH) --shape gmsh --gmsh $< --output $@
+endif
+
+refined:
+	$(MAKE) -f $(THIS_MAKEFILE) MESH_GEO=$(CASE)/refined.geo OUT=$(TOP)/runs/gleeble-c45-refined all
 
 # A heat stage that was killed left heat.h5.partial: this continues it (run-resumable-stage).
 $(OUT)/heat.h5: $(OUT)/mesh.h5 $(CASE)/heat.ini $(MATERIAL) $(HEAT)
@@ -96,7 +117,7 @@ resume-sph:
 # mentions $(MAKE) even under `make -n`, so `rm ... && $(MAKE) ...` would delete on a dry run.
 LATER_THAN_SEED := $(OUT)/sph.h5* $(OUT)/pores.* $(OUT)/report.txt $(OUT)/summary.txt
 restart-from-mesh:
-	rm -f $(OUT)/mesh.h5* $(OUT)/heat.h5* $(OUT)/seed.h5* $(LATER_THAN_SEED)
+	rm -f $(OUT)/mesh.h5* $(OUT)/mesh.msh* $(OUT)/heat.h5* $(OUT)/seed.h5* $(LATER_THAN_SEED)
 	$(MAKE) -f $(THIS_MAKEFILE) all
 restart-from-heat:
 	rm -f $(OUT)/heat.h5* $(OUT)/seed.h5* $(LATER_THAN_SEED)

@@ -9,6 +9,8 @@
 #   pipelines/setup-debian.sh --paraview    also ParaView (pvbatch) and Xvfb, for the pictures
 #                                           (make -f pipelines/pictures.mk) and the test that opens
 #                                           every checkpoint's XDMF file in ParaView
+#   pipelines/setup-debian.sh --gmsh        also Gmsh, for meshes from a Gmsh geometry
+#                                           (make -f pipelines/gleeble-c45.mk refined) and the test of them
 # The options can be combined (setup-debian.sh --benchmarks --paraview).
 set -euo pipefail
 
@@ -29,8 +31,8 @@ PACKAGES=(
 
 for option in "$@"; do
   case $option in
-    --sanitizers|--benchmarks|--paraview) ;;
-    *) echo "setup-debian.sh: unknown option '$option' (expected --benchmarks, --sanitizers or --paraview)" >&2; exit 2 ;;
+    --sanitizers|--benchmarks|--paraview|--gmsh) ;;
+    *) echo "setup-debian.sh: unknown option '$option' (expected --benchmarks, --sanitizers, --paraview or --gmsh)" >&2; exit 2 ;;
   esac
 done
 has() { local o; for o in "${@:2}"; do [ "$o" = "$1" ] && return 0; done; return 1; }
@@ -42,6 +44,9 @@ fi
 if has --benchmarks "$@"; then
   PACKAGES+=(python3-pysph python3-scipy)  # pipelines/benchmarks/pysph_vs_solidus.sh
   PACKAGES+=(openfoam)  # interFoam: solidus_studies.dam_break_openfoam, solidus_studies.standing_wave_openfoam
+fi
+if has --gmsh "$@"; then
+  PACKAGES+=(gmsh)  # 4.8, with OpenCASCADE: cases/gleeble-c45/refined.geo, tests/pipeline/test_gmsh_geometry.sh
 fi
 if has --paraview "$@"; then
   # pvbatch renders off screen under xvfb-run (Debian's ParaView is built against X11);

@@ -52,3 +52,8 @@ pipeline_script_test(Pipeline.MakeResumesAStoppedSphStage test_make_resume_sph.s
 # (pipelines/setup-debian.sh --paraview).
 pipeline_script_test(Pipeline.ParaViewOpensEveryCheckpoint test_paraview_opens_checkpoints.sh)
 set_tests_properties(Pipeline.ParaViewOpensEveryCheckpoint PROPERTIES SKIP_RETURN_CODE 77)
+# A Gmsh geometry (cases/gleeble-c45/refined.geo) meshed by Debian's gmsh, reproducibly, imported
+# with the cylinder's tags, and heated as the case is: the centre as on solidus-mesh's own
+# cylinder; skipped where gmsh is not installed (pipelines/setup-debian.sh --gmsh).
+pipeline_script_test(Pipeline.GmshGeometryMeshesAndHeatsAsTheCylinder test_gmsh_geometry.sh)
+set_tests_properties(Pipeline.GmshGeometryMeshesAndHeatsAsTheCylinder PROPERTIES SKIP_RETURN_CODE 77)
