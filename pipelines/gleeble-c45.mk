@@ -50,22 +50,31 @@ $(OUT):
 
 # The mesh: solidus-mesh's cylinder of mesh.ini, or (MESH_GEO) a Gmsh geometry meshed by gmsh and
 # imported. gmsh runs without address-space randomisation (setarch -R): its 3D mesher orders
-# elements by their addresses, so that otherwise one .geo gives a slightly different mesh each run.
+# elements by their addresses, so that otherwise one .geo gives a slightly different mesh each
+# run (the same command in the same environment then gives the same file; another output path
+# still gives another mesh).
 MESH_GEO ?=
 GMSH ?= gmsh
+GMSH_ARGS ?=
 ifeq ($(MESH_GEO),)
 $(OUT)/mesh.h5: $(CASE)/mesh.ini $(MESH) | $(OUT)
 	$(MESH) --config $(CASE)/mesh.ini --output $@
 else
-$(OUT)/mesh.msh: $(MESH_GEO) | $(OUT)
+$(OUT)/mesh.msh: $(MESH_GEO) $(if $(GMSH_ARGS),$(CASE)/mesh.ini) | $(OUT)
 	@command -v $(GMSH) >/dev/null || { echo "$@: needs gmsh (bash pipelines/setup-debian.sh --gmsh)" >&2; exit 2; }
-	setarch $$(uname -m) -R $(GMSH) -3 -nt 1 -format msh41 $< -o $@.tmp > $@.log && mv $@.tmp $@
+	setarch $$(uname -m) -R $(GMSH) -3 -nt 1 -format msh41 $(GMSH_ARGS) $< -o $@.tmp > $@.log && mv $@.tmp $@
 $(OUT)/mesh.h5: $(OUT)/mesh.msh $(MESH)
 	$(MESH) --shape gmsh --gmsh $< --output $@
 endif
 
+# refined.geo's specimen and grips are taken from mesh.ini (the .geo's own defaults are the same),
+# so that both meshes stay meshes of one specimen.
+MESH_INI_AS_GEO = $(shell awk -F= '{sub(/\#.*/, ""); gsub(/[ \t"]/, "")} NF == 2 {v[$$1] = $$2} END {printf "-setnumber R %.15g \
+  -setnumber L %.15g -setnumber grip_low_end %.15g -setnumber grip_high_start %.15g", v["diameter"] / 2, v["length"], \
+  v["grip-low-start"] + v["grip-low-length"], v["grip-high-start"]}' $(CASE)/mesh.ini)
 refined:
-	$(MAKE) -f $(THIS_MAKEFILE) MESH_GEO=$(CASE)/refined.geo OUT=$(TOP)/runs/gleeble-c45-refined all
+	$(MAKE) -f $(THIS_MAKEFILE) MESH_GEO=$(CASE)/refined.geo GMSH_ARGS='$(MESH_INI_AS_GEO)' \
+	  OUT=$(TOP)/runs/gleeble-c45-refined all
 
 # A heat stage that was killed left heat.h5.partial: this continues it (run-resumable-stage).
 $(OUT)/heat.h5: $(OUT)/mesh.h5 $(CASE)/heat.ini $(MATERIAL) $(HEAT)

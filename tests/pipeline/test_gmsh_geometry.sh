@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A Gmsh geometry through Debian's gmsh into the FE stages: cases/gleeble-c45/refined.geo (the
 # Gleeble specimen, refined in its core) meshed twice as pipelines/gleeble-c45.mk does it
-# (setarch -R) gives the same file; solidus-mesh --shape gmsh imports it with the cylinder's five
+# (setarch -R, the same command line) gives the same file; solidus-mesh --shape gmsh imports it with the cylinder's five
 # tags on the right faces, the specimen's volume and smaller elements in the core; and the
 # heating stage of the case (its tags, electrodes and controller) on it gives the centre the
 # temperature that solidus-mesh's own cylinder gives, an independent mesh of the same specimen.
